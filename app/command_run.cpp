@@ -15,6 +15,7 @@
 #include "app/stage_runners.hpp"
 #include "app/stages.hpp"
 #include "app/terminal_progress.hpp"
+#include "exporters/atomic_file.hpp"
 #include "packer/errors.hpp"
 
 namespace packforge::app {
@@ -30,6 +31,10 @@ void log_to_folder(const fs::path& folder) {
   spdlog::default_logger()->sinks().push_back(sink);
   // Every line reaches the file as it is logged, so a run killed with SIGKILL keeps its record.
   spdlog::default_logger()->flush_on(spdlog::level::info);
+  // A killed run's half-written outputs cannot be finished; they only fill the disk.
+  for (const fs::path& file : exporters::remove_abandoned_partial_files(folder)) {
+    spdlog::info("run: removed {}, left half-written by an interrupted run", file.string());
+  }
 }
 
 /// Times one stage and appends its record.

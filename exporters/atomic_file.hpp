@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace packforge::exporters {
 
@@ -18,5 +19,16 @@ void write_atomically(const std::filesystem::path& path,
 
 /// write_atomically for text content.
 void write_text_atomically(const std::filesystem::path& path, const std::string& content);
+
+/// The process id in a temporary name of write_atomically (".NAME.partial-PID"), or 0 when
+/// @p file_name is not such a name.
+long partial_file_owner(const std::string& file_name);
+
+/// Removes, under @p folder and its subfolders, the temporary files that write_atomically left
+/// behind in a process that no longer exists (killed with SIGKILL, or the machine died): they
+/// hold half an output and can never be finished. Temporaries of running processes (a second
+/// packforge writing in the same folder) are kept.
+/// @return the files removed; an absent folder gives none
+std::vector<std::filesystem::path> remove_abandoned_partial_files(const std::filesystem::path& folder);
 
 }  // namespace packforge::exporters

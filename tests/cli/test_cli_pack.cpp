@@ -17,6 +17,9 @@
 #include <thread>
 #include <vector>
 
+#include <fmt/format.h>
+
+#include "exporters/atomic_file.hpp"
 #include "exporters/pack_file.hpp"
 #include "packer/pack_measures.hpp"
 #include "packer/pack_validator.hpp"
@@ -206,6 +209,9 @@ TEST(PackCommand, KilledRunLeavesNoHalfFileAndTheNextRunResumes) {
   const std::string killed_log((std::istreambuf_iterator<char>(log_file)), std::istreambuf_iterator<char>());
   EXPECT_NE(killed_log.find("pack: checkpoint written"), std::string::npos) << killed_log;
 
+  // What a kill during the final write would leave (the timing above rarely hits one).
+  std::ofstream(out / fmt::format(".pack.h5.partial-{}", child)) << "half a pack";
+
   const auto resumed = run_packforge("run " + scene.string());
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
   const auto at = resumed.output.find("pack: resuming 450 particles");
@@ -215,6 +221,10 @@ TEST(PackCommand, KilledRunLeavesNoHalfFileAndTheNextRunResumes) {
   EXPECT_TRUE(packforge::validate(pack).valid());
   EXPECT_EQ(pack.provenance.parameters.at("events"), "5000000");
   EXPECT_FALSE(fs::exists(out / "pack.checkpoint"));
+  // The killed run's temporaries are gone with it: the resumed run removed them.
+  for (const auto& entry : fs::recursive_directory_iterator(out)) {
+    EXPECT_EQ(packforge::exporters::partial_file_owner(entry.path().filename().string()), 0) << entry.path();
+  }
   const auto info = run_packforge("info " + (out / "pack.h5").string());
   EXPECT_EQ(info.exit_code, 0) << info.output;
   std::ifstream record(out / "run.json");

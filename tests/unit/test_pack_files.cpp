@@ -4,6 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <hdf5.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <fmt/format.h>
 
 #include <cstring>
 #include <filesystem>
@@ -185,6 +189,46 @@ TEST(AtomicFile, FailedWriteLeavesTheOldFile) {
   std::string content((std::istreambuf_iterator<char>(in)), {});
   EXPECT_EQ(content, "old");
   EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}), 1);
+}
+
+TEST(AtomicFile, TemporaryNamesCarryTheWriterProcess) {
+  EXPECT_EQ(partial_file_owner(".pack.h5.partial-4242"), 4242);
+  EXPECT_EQ(partial_file_owner(".a.partial-1.partial-77"), 77);
+  EXPECT_EQ(partial_file_owner("pack.h5.partial-4242"), 0);  // not hidden: a user's file
+  EXPECT_EQ(partial_file_owner(".pack.h5.partial-"), 0);
+  EXPECT_EQ(partial_file_owner(".pack.h5.partial-12x"), 0);
+  EXPECT_EQ(partial_file_owner(".pack.h5"), 0);
+}
+
+/// The id of a process that has exited and been reaped, so that no process has it (until the
+/// kernel reuses it, which takes a full turn of the pid space).
+long dead_process_id() {
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  int status = 0;
+  ::waitpid(child, &status, 0);
+  return child;
+}
+
+TEST(AtomicFile, AbandonedTemporariesAreRemovedAndLiveOnesKept) {
+  const fs::path dir = scratch("abandoned");
+  fs::create_directories(dir / "mesh");
+  const long dead = dead_process_id();
+  const fs::path abandoned_top = dir / fmt::format(".pack.h5.partial-{}", dead);
+  const fs::path abandoned_deep = dir / "mesh" / fmt::format(".mesh.msh.partial-{}", dead);
+  const fs::path live = dir / fmt::format(".run.json.partial-{}", ::getppid());
+  const fs::path own = dir / fmt::format(".report.html.partial-{}", ::getpid());
+  const fs::path finished = dir / "pack.h5";
+  for (const fs::path& p : {abandoned_top, abandoned_deep, live, own, finished}) std::ofstream(p) << "x";
+
+  const std::vector<fs::path> removed = remove_abandoned_partial_files(dir);
+  EXPECT_EQ(removed, (std::vector<fs::path>{abandoned_top, abandoned_deep}));
+  EXPECT_FALSE(fs::exists(abandoned_top));
+  EXPECT_FALSE(fs::exists(abandoned_deep));
+  EXPECT_TRUE(fs::exists(live));
+  EXPECT_TRUE(fs::exists(own));
+  EXPECT_TRUE(fs::exists(finished));
+  EXPECT_TRUE(remove_abandoned_partial_files(dir / "absent").empty());
 }
 
 }  // namespace
