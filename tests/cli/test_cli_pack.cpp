@@ -84,6 +84,44 @@ TEST(PackCommand, SameSceneSameBytesAndTheCacheIsUsed) {
   EXPECT_TRUE(fs::exists(a / "out/packforge.log"));
 }
 
+/// Eight 30 um AP spheres (meshed) among 300 fine Al (below the mesh cutoff): a mesh of seconds.
+/// @p seed and @p element_size are the two settings the cache test changes.
+fs::path write_mesh_scene(const fs::path& dir, int seed, double element_size) {
+  const fs::path file = dir / "scene.toml";
+  std::ofstream(file, std::ios::trunc)
+      << "[scene]\nunit = \"um\"\noutput = \"out\"\n"
+         "[domain]\nkind = \"periodic_box\"\nsize = [100, 100, 100]\n"
+         "[[species]]\nmaterial = \"AP\"\ndiameter = 30\ncount = 8\n"
+         "[[species]]\nmaterial = \"Al\"\ndiameter = 6\ncount = 300\n"
+      << "[packing]\njamming_epsilon = 1e-3\nseed = " << seed << "\n"
+      << "[mesh]\ncutoff_diameter = 10\nformats = [\"vtu\"]\nelement_size = " << element_size << "\n";
+  return file;
+}
+
+TEST(PackCommand, AChangedMeshSectionReusesThePackAndAChangedSeedRepacks) {
+  const fs::path dir = scratch("mesh-only");
+  const fs::path scene = write_mesh_scene(dir, 5, 30.0);
+  const auto first = run_packforge("run " + scene.string());
+  ASSERT_EQ(first.exit_code, 0) << first.output;
+  const std::string pack = bytes_of(dir / "out/pack.h5");
+  const std::string coarse_mesh = bytes_of(dir / "out/mesh/pack.vtu");
+  ASSERT_FALSE(coarse_mesh.empty());
+
+  write_mesh_scene(dir, 5, 20.0);
+  const auto finer = run_packforge("run " + scene.string());
+  ASSERT_EQ(finer.exit_code, 0) << finer.output;
+  EXPECT_NE(finer.output.find("re-using"), std::string::npos) << finer.output;
+  EXPECT_EQ(bytes_of(dir / "out/pack.h5"), pack) << "the pack must not change";
+  EXPECT_NE(bytes_of(dir / "out/mesh/pack.vtu"), coarse_mesh) << "the mesh must follow its section";
+
+  // The seed determines the pack: changing it must pack again, whatever the cache holds.
+  write_mesh_scene(dir, 6, 20.0);
+  const auto reseeded = run_packforge("run " + scene.string());
+  ASSERT_EQ(reseeded.exit_code, 0) << reseeded.output;
+  EXPECT_EQ(reseeded.output.find("re-using"), std::string::npos) << reseeded.output;
+  EXPECT_NE(bytes_of(dir / "out/pack.h5"), pack);
+}
+
 TEST(PackCommand, RunDoesEveryStageAskedAndOnlyThose) {
   const fs::path dir = scratch("stages");
   const fs::path scene = write_scene(dir, "jamming_epsilon = 1e-3\n[stats]\nplots = false\n"
