@@ -6,7 +6,14 @@
 ///   mono N T0 epsilon [max_seconds]                     monodisperse, periodic cube, nominal phi 0.5
 ///   bi N ratio fines_volume T0 epsilon [max_seconds]    bidisperse, periodic cube
 ///   table1 T0 epsilon max_seconds                       the seed's Table I AP distribution in a cylinder
+///   replay N T0 events_before events_timed state_file   fixed replay for CPU time per event
 /// max_seconds is a wall-clock cap (default 600).
+///
+/// replay runs the monodisperse case (epsilon 0, no cap) to the last resynchronisation at or
+/// before events_before, keeps that state in state_file (read back if it exists, so that every
+/// build times the same start), resumes from it for events_timed events and prints one line:
+/// CPU seconds, events, CPU microseconds per event, peak RSS. The event sequence after the start
+/// depends only on the state, so two builds that replay identically time the same work.
 #include <sys/resource.h>
 
 #include <chrono>
@@ -14,6 +21,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
+#include <fstream>
+#include <iterator>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -71,16 +80,55 @@ const std::vector<std::pair<int, double>> kTable1Aluminum = {
     {1065, 20.630}, {1039, 19.065}, {989, 17.620}, {918, 16.285}, {831, 15.050}, {733, 13.910},
     {632, 12.855}, {530, 11.885}};
 
+/// The replay case (see the file comment). Returns the exit status.
+int replay(std::size_t n, double t0, std::uint64_t before, std::uint64_t timed, const std::string& file) {
+  const std::vector<double> d(n, 1.0);
+  PackOptions o = base_options(d, cube_for(d, 0.5));
+  o.initial_temperature = t0;
+  o.jamming_epsilon = 0;
+  NullProgress progress;
+  PackCheckpoint start;
+  if (std::ifstream in(file, std::ios::binary); in) {
+    const std::vector<std::uint8_t> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    start = deserialize_checkpoint(bytes);
+  } else {
+    o.max_events = before;
+    o.checkpoint_interval_seconds = 0;  // at every resynchronisation: the last one is kept
+    o.on_checkpoint = [&](const PackCheckpoint& c) { start = c; };
+    (void)pack(o, progress);
+    const std::vector<std::uint8_t> bytes = serialize_checkpoint(start);
+    std::ofstream out(file, std::ios::binary);
+    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    o.on_checkpoint = nullptr;
+  }
+  o.max_events = start.events + timed;
+  const double cpu_before = cpu_seconds();
+  const PackResult r = resume(o, start, progress);
+  const double cpu = cpu_seconds() - cpu_before;
+  const auto events = r.events - start.events;
+  std::printf("replay N %zu from event %llu (phi %.4f): %llu events in %.2f CPU s, %.3f us/event, %.3f M events/s, "
+              "peak RSS %ld kB\n",
+              n, static_cast<unsigned long long>(start.events), r.packing_fraction,
+              static_cast<unsigned long long>(events), cpu, 1e6 * cpu / static_cast<double>(events),
+              static_cast<double>(events) / cpu / 1e6, peak_kilobytes());
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 2) {
     std::fprintf(stderr,
-                 "usage: bench_packer mono N T0 eps [seconds] | bi N ratio fines T0 eps [seconds] | table1 T0 eps seconds\n");
+                 "usage: bench_packer mono N T0 eps [seconds] | bi N ratio fines T0 eps [seconds] | table1 T0 eps seconds"
+                 " | replay N T0 events_before events_timed state_file\n");
     return 2;
   }
   const std::string what = argv[1];
   auto arg = [&](int k) { return std::atof(argv[k]); };
+  if (what == "replay" && argc == 7) {
+    return replay(static_cast<std::size_t>(arg(2)), arg(3), static_cast<std::uint64_t>(arg(4)),
+                  static_cast<std::uint64_t>(arg(5)), argv[6]);
+  }
   PackOptions o;
   std::string label;
   if (what == "mono" && (argc == 5 || argc == 6)) {

@@ -82,11 +82,7 @@ LsEngine::LsEngine(LsModel model, double growth_scale, std::vector<Vec3> positio
   largest_diameter_ = model_.domain.largest_admissible_diameter();
   rate_max_ = *std::max_element(rate_.begin(), rate_.end());
   rate_min_ = *std::min_element(rate_.begin(), rate_.end());
-  course_.assign(n, 0);
-  kind_.assign(n, EventKind::none);
-  aux_.assign(n, 0);
-  partner_.assign(n, 0);
-  partner_course_.assign(n, 0);
+  prediction_.assign(n, Prediction{});
   rebuild();
 }
 
@@ -187,7 +183,7 @@ void LsEngine::rebuild() {
   CompensatedSum kinetic;
   for (std::uint32_t i = 0; i < n; ++i) kinetic.add(kinetic_term(i));
   kinetic_ = kinetic.value();
-  std::fill(course_.begin(), course_.end(), 0u);
+  for (Prediction& p : prediction_) p.course = 0;
   for (Body& b : body_) b.t = 0;
   now_ = 0;
   queue_.reset(n);
@@ -281,6 +277,7 @@ double LsEngine::outgrow_event(std::uint32_t i) const {
     best.kind = EventKind::pair;
     best.partner = j;
     best.bound();
+    __builtin_prefetch(&prediction_[j]);  // its course is recorded with the prediction
   }
 }
 
@@ -340,6 +337,27 @@ void LsEngine::scan_neighbourhood(std::uint32_t i, const CellAddress& c, bool de
       lo[a][count[a]] = lower[a] + k * lv.cell_size[a] + image;
       ++count[a];
     }
+  }
+  // Start the loads of the first particle of every neighbour cell before testing any: the cells'
+  // heads are independent loads, and prefetching the states they name lets those cache misses
+  // overlap instead of following one another through the branchy candidate loop (at N >= 1e4
+  // the load of each candidate's state was the largest single cost of the search).
+  std::int32_t first[27];
+  int cells = 0;
+  for (int z = 0; z < count[2]; ++z) {
+    for (int y = 0; y < count[1]; ++y) {
+      for (int x = 0; x < count[0]; ++x) {
+        const std::int32_t h = tree_.head(lv.first + part[2][z] + part[1][y] + part[0][x]);
+        const std::uint32_t j = h < 0 ? i : static_cast<std::uint32_t>(h);
+        __builtin_prefetch(&body_[j]);
+        first[cells++] = static_cast<std::int32_t>(j);
+      }
+    }
+  }
+  // And the second of each list (a cell of the particles' own size holds one or two).
+  for (int k = 0; k < cells; ++k) {
+    const std::int32_t h = tree_.next(static_cast<std::uint32_t>(first[k]));
+    __builtin_prefetch(&body_[h < 0 ? i : static_cast<std::uint32_t>(h)]);
   }
   // Squared distance from the swept sphere's centre to each slab, per axis; refreshed whenever
   // the best event, and with it the sphere, changes.
@@ -428,11 +446,12 @@ void LsEngine::predict(std::uint32_t i) {
   }
   // Same size and smaller: the 27 neighbours on i's level and their subtrees.
   scan_neighbourhood(i, home, true, best);
-  kind_[i] = best.kind;
-  aux_[i] = best.aux;
+  Prediction& p = prediction_[i];
+  p.kind = best.kind;
+  p.aux = best.aux;
   if (best.kind == EventKind::pair) {
-    partner_[i] = best.partner;
-    partner_course_[i] = course_[best.partner];
+    p.partner = best.partner;
+    p.partner_course = prediction_[best.partner].course;
   }
   queue_.update(i, now_ + best.time);
 }
@@ -444,11 +463,12 @@ LsEvent LsEngine::peek() const {
   const std::uint32_t i = queue_.top();
   e.i = i;
   e.time = queue_.top_time();
-  e.kind = e.time == kNever ? EventKind::none : kind_[i];
-  e.aux = aux_[i];
+  const Prediction& p = prediction_[i];
+  e.kind = e.time == kNever ? EventKind::none : p.kind;
+  e.aux = p.aux;
   if (e.kind == EventKind::pair) {
-    e.j = partner_[i];
-    e.valid = course_[e.j] == partner_course_[i];
+    e.j = p.partner;
+    e.valid = prediction_[e.j].course == p.partner_course;
   }
   return e;
 }
@@ -458,6 +478,13 @@ LsEvent LsEngine::step() {
   if (e.kind == EventKind::none) return e;
   now_ = std::max(now_, e.time);
   ++events_;
+  // The partner's state and both cell addresses are read soon (the addresses first thing in
+  // predict): start those misses now.
+  __builtin_prefetch(&tree_.address(e.i));
+  if (e.kind == EventKind::pair && e.valid) {
+    __builtin_prefetch(&body_[e.j]);
+    __builtin_prefetch(&tree_.address(e.j));
+  }
   switch (e.kind) {
     case EventKind::pair:
       if (e.valid) {
@@ -475,6 +502,9 @@ LsEvent LsEngine::step() {
     case EventKind::none: break;
   }
   if (e.is_collision()) ++collisions_;
+  // The next event's particle: peek reads its prediction, the event its state.
+  __builtin_prefetch(&prediction_[queue_.top()]);
+  __builtin_prefetch(&body_[queue_.top()]);
   return e;
 }
 
@@ -488,8 +518,8 @@ void LsEngine::do_pair(std::uint32_t i, std::uint32_t j) {
     collide_pair(d * (1 / dist), rate_[i], rate_[j], body_[i].v, body_[j].v);
     kinetic_ += kinetic_term(i) + kinetic_term(j);
   }
-  ++course_[i];
-  ++course_[j];
+  ++prediction_[i].course;
+  ++prediction_[j].course;
   predict(i);
   predict(j);
 }
@@ -506,7 +536,7 @@ void LsEngine::do_wall(std::uint32_t i, std::uint8_t aux) {
   kinetic_ -= kinetic_term(i);
   collide_wall(normal, rate_[i], body_[i].v);
   kinetic_ += kinetic_term(i);
-  ++course_[i];
+  ++prediction_[i].course;
   predict(i);
 }
 
@@ -535,7 +565,7 @@ void LsEngine::do_outgrow(std::uint32_t i) {
       // The particle has reached the largest admissible diameter; nothing may grow further.
       size_limit_ = true;
       advance(i);
-      kind_[i] = EventKind::none;
+      prediction_[i].kind = EventKind::none;
       queue_.update(i, kNever);
       return;
     }
@@ -587,7 +617,7 @@ double LsEngine::pseudotemperature() const {
 
 std::size_t LsEngine::memory_bytes() const {
   const std::size_t n = size();
-  return n * (sizeof(double) * 2 + sizeof(Vec3) * 2 + sizeof(std::uint32_t) * 3 + sizeof(EventKind) + 1) +
+  return n * (sizeof(Body) + sizeof(double) + sizeof(std::uint32_t) + sizeof(Prediction)) +
          static_cast<std::size_t>(queue_.size()) * (16 + 4) + tree_.memory_bytes() + model_.rates.capacity() * 8;
 }
 

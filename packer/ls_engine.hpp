@@ -161,11 +161,16 @@ class LsEngine {
   std::vector<double> rate_;
   std::vector<Body> body_;
   std::vector<std::uint32_t> external_;  // internal index -> caller's id
-  std::vector<std::uint32_t> course_;  // changes of velocity since the last resynchronisation
-  // The one predicted event of each particle; its time is in queue_.
-  std::vector<EventKind> kind_;
-  std::vector<std::uint8_t> aux_;
-  std::vector<std::uint32_t> partner_, partner_course_;
+  // The one predicted event of each particle (its time is in queue_) and the particle's count of
+  // course changes, together: reading an event and checking its partner touch one line each.
+  struct Prediction {
+    std::uint32_t course = 0;          // changes of velocity since the last resynchronisation
+    std::uint32_t partner = 0;         // pair events: the partner
+    std::uint32_t partner_course = 0;  // pair events: the partner's course when predicted
+    EventKind kind = EventKind::none;
+    std::uint8_t aux = 0;              // as LsEvent::aux
+  };
+  std::vector<Prediction> prediction_;
   EventQueue queue_;
   CellTree tree_;
   double kinetic_ = 0;  // running sum of a_i^3 |v_i|^2
