@@ -111,6 +111,8 @@ class CellTree {
   std::int32_t next(std::uint32_t id) const { return next_[id]; }
   /// Particles in a cell and all its descendants.
   std::uint32_t subtree_count(std::size_t flat_index) const { return cells_[flat_index].subtree; }
+  /// Where a cell's entry lies in memory (for prefetching).
+  const void* cell_pointer(std::size_t flat_index) const { return &cells_[flat_index]; }
   /// Particles in a cell's own list.
   std::uint32_t own_count(std::size_t flat_index) const { return cells_[flat_index].own; }
   /// Total number of cells over all levels.

@@ -479,7 +479,14 @@ LsEvent LsEngine::step() {
   now_ = std::max(now_, e.time);
   ++events_;
   // The partner's state and both cell addresses are read soon (the addresses first thing in
-  // predict): start those misses now.
+  // predict): start those misses now. And those of the likely next event, the runner-up of the
+  // queue (it is next unless this event predicts something earlier): its record, state and
+  // address now, its neighbour cells once the address has arrived (below), so that the next
+  // event finds them in cache instead of waiting on a chain of dependent misses.
+  const std::uint32_t likely_next = queue_.runner_up();
+  __builtin_prefetch(&prediction_[likely_next]);
+  __builtin_prefetch(&body_[likely_next]);
+  __builtin_prefetch(&tree_.address(likely_next));
   __builtin_prefetch(&tree_.address(e.i));
   if (e.kind == EventKind::pair && e.valid) {
     __builtin_prefetch(&body_[e.j]);
@@ -503,9 +510,31 @@ LsEvent LsEngine::step() {
   }
   if (e.is_collision()) ++collisions_;
   // The next event's particle: peek reads its prediction, the event its state.
-  __builtin_prefetch(&prediction_[queue_.top()]);
-  __builtin_prefetch(&body_[queue_.top()]);
+  const std::uint32_t next = queue_.top();
+  __builtin_prefetch(&prediction_[next]);
+  __builtin_prefetch(&body_[next]);
+  prefetch_neighbourhood(next);
   return e;
+}
+
+void LsEngine::prefetch_neighbourhood(std::uint32_t k) const {
+  const CellAddress& c = tree_.address(k);
+  const CellTree::Level& lv = tree_.level(c.level);
+  // Rows along x are contiguous: the cell before and after the middle one cover each row.
+  const auto wrap = [](int m, int n) { return m < 0 ? m + n : m >= n ? m - n : m; };
+  for (int dz = -1; dz <= 1; ++dz) {
+    const int z = wrap(c.index[2] + dz, lv.cells[2]);
+    for (int dy = -1; dy <= 1; ++dy) {
+      const int y = wrap(c.index[1] + dy, lv.cells[1]);
+      CellAddress row = c;
+      row.index[1] = y;
+      row.index[2] = z;
+      row.index[0] = std::max(c.index[0] - 1, 0);
+      __builtin_prefetch(tree_.cell_pointer(tree_.flat(row)));
+      row.index[0] = std::min(c.index[0] + 1, lv.cells[0] - 1);
+      __builtin_prefetch(tree_.cell_pointer(tree_.flat(row)));
+    }
+  }
 }
 
 void LsEngine::do_pair(std::uint32_t i, std::uint32_t j) {

@@ -119,6 +119,9 @@ class LsEngine {
   /// size classes best (see the .cpp), at growth scale @p s.
   double best_top_cell_stretch(const CellTree::Layout& layout, double s) const;
   void predict(std::uint32_t i);
+  /// Starts loading the cells around particle @p k's home cell on its level (the rows a
+  /// prediction of k reads), for a likely next event.
+  void prefetch_neighbourhood(std::uint32_t k) const;
   void advance(std::uint32_t i) {
     body_[i].x += body_[i].v * (now_ - body_[i].t);
     body_[i].t = now_;
