@@ -147,18 +147,22 @@ void LsEngine::rebuild() {
   layout.particles = n;
   layout.top_cell_size = top * best_top_cell_stretch(layout, s);
   tree_ = CellTree(layout);
-  // Renumber the particles in the order of their top cells, so that the neighbours a search
-  // reads lie close in memory (for N = 1e5 cache misses otherwise dominate). Ties go by the
-  // caller's particle id, so the order depends only on the state, not on the previous order:
-  // a resumed run renumbers exactly as the uninterrupted one.
+  // Renumber the particles in the Morton (Z) order of their top cells, so that the neighbours a
+  // search reads lie close in memory: a 3 x 3 x 3 block of cells spans a few short runs of
+  // particles instead of nine rows across the pack, which keeps the pages (TLB entries) and
+  // lines a prediction touches few (for N >= 1e5 cache misses otherwise dominate). Ties go by
+  // the caller's particle id, so the order depends only on the state, not on the previous
+  // order: a resumed run renumbers exactly as the uninterrupted one.
   std::vector<CellAddress> home(n);
-  std::vector<std::uint64_t> key(n);
+  std::vector<std::pair<std::uint64_t, std::uint32_t>> key(n);  // (Morton code, caller's id)
   for (std::uint32_t i = 0; i < n; ++i) {
     home[i] = tree_.locate(tree_.level_for_diameter(2 * rate_[i] * s), body_[i].x);
-    CellAddress top_cell = home[i];
-    for (int a = 0; a < 3; ++a) top_cell.index[a] >>= home[i].level;
-    top_cell.level = 0;
-    key[i] = (static_cast<std::uint64_t>(tree_.flat(top_cell)) << 32) | external_[i];
+    std::uint64_t code = 0;
+    for (int a = 0; a < 3; ++a) {
+      const auto k = static_cast<std::uint64_t>(home[i].index[a] >> home[i].level);  // < 2^20
+      for (int bit = 0; bit < 21; ++bit) code |= ((k >> bit) & 1u) << (3 * bit + a);
+    }
+    key[i] = {code, external_[i]};
   }
   std::vector<std::uint32_t> order(n);
   for (std::uint32_t i = 0; i < n; ++i) order[i] = i;
@@ -538,6 +542,7 @@ void LsEngine::prefetch_neighbourhood(std::uint32_t k) const {
 }
 
 void LsEngine::do_pair(std::uint32_t i, std::uint32_t j) {
+  prefetch_neighbourhood(j);  // read by j's prediction, after i's
   advance(i);
   advance(j);
   const Vec3 d = model_.domain.minimum_image(body_[j].x - body_[i].x);
