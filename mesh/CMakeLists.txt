@@ -17,6 +17,6 @@ target_sources(packforge_mesh PRIVATE
   mesh_pack.cpp
 )
 # The gmsh (OpenCASCADE) backend, in its own translation unit.
-target_sources(packforge_mesh PRIVATE gmsh_backend.cpp)
+target_sources(packforge_mesh PRIVATE gmsh_backend.cpp gmsh_geometry.cpp)
 # The CGAL Mesh_3 backend, in its own translation unit (about a minute to compile).
 target_sources(packforge_mesh PRIVATE cgal_backend.cpp)

@@ -47,7 +47,7 @@ struct GapDecision {
 /// Applies the cutoff and the shrink policy of @p options to @p pack.
 ///
 /// First, each sphere whose surface grazes a periodic face, edge or corner (periodic_nudge.hpp:
-/// crossing it at less than 20 degrees, or missing it by less than 0.3 surface elements) is moved
+/// crossing it at less than 30 degrees, or missing it by less than 0.3 surface elements) is moved
 /// by the smallest step that frees it without closing any gap below the largest g_min; moves change
 /// no volume.
 /// Then shrinking solves, in one pass over the near pairs (PairSearch, minimum image), for radii

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-/// @file The gmsh backend: OpenCASCADE fragment of the domain with the spheres and their periodic
-/// images (recipe in shared/notes/toolchain.md), size fields in thin gaps, and the copy-out into
+/// @file The gmsh backend: the pack's OpenCASCADE model (gmsh_geometry.hpp), boundary and interface
+/// tags, periodic faces, size fields in thin gaps, convex particle surfaces, and the copy-out into
 /// TetMesh.
 #include "mesh/gmsh_backend.hpp"
 
@@ -9,12 +9,12 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
-#include <set>
 #include <string>
 #include <unordered_map>
 
 #include "packer/errors.hpp"
 #include "mesh/gap_sizing.hpp"
+#include "mesh/gmsh_geometry.hpp"
 #include "mesh/sphere_surface_flips.hpp"
 
 namespace packforge::mesh::detail {
@@ -40,12 +40,6 @@ void check_cancel(const Progress& progress) {
   if (progress.cancelled()) throw Cancelled("meshing cancelled");
 }
 
-struct Piece {
-  std::int32_t material = 0;
-  std::int32_t particle = -1;
-  Vec3 centre;  // centre of the sphere (or periodic image) this piece is part of
-};
-
 struct BoundingBox {
   double lo[3], hi[3];
 };
@@ -66,68 +60,6 @@ std::int32_t classify_side(const BoundingBox& b, const Domain& domain, double to
   }
   verify(domain.kind() == DomainKind::cylinder, "a boundary surface of a box lies on one of its faces");
   return static_cast<std::int32_t>(Side::cylinder_wall);
-}
-
-void add_domain_solid(const Domain& domain) {
-  const Vec3 e = domain.edge_lengths();
-  if (domain.kind() == DomainKind::cylinder) {
-    gmsh::model::occ::addCylinder(0, 0, 0, 0, 0, domain.cylinder_length(), domain.cylinder_radius(), 1);
-  } else {
-    gmsh::model::occ::addBox(0, 0, 0, e.x, e.y, e.z, 1);
-  }
-}
-
-// Does a sphere reach into the domain (the box or cylinder)?
-bool reaches_domain(const Domain& domain, const Vec3& c, double r) {
-  const Vec3 lo = domain.lower(), up = domain.upper();
-  if (domain.kind() == DomainKind::cylinder) {
-    const double dz = std::max({lo.z - c.z, 0.0, c.z - up.z});
-    const double dr = std::max(0.0, std::hypot(c.x, c.y) - domain.cylinder_radius());
-    return dz * dz + dr * dr < r * r;
-  }
-  double d2 = 0;
-  for (int a = 0; a < 3; ++a) {
-    const double d = std::max({lo[a] - c[a], 0.0, c[a] - up[a]});
-    d2 += d * d;
-  }
-  return d2 < r * r;
-}
-
-// An OpenCASCADE sphere has two pole vertices (on its axis, +z by default) and a seam between
-// them. A pole just off a periodic face puts a vertex next to the face's intersection circle and
-// leaves slivers (seen: centre 0.006 from the face, min dihedral 0.9 deg). So each sphere's axis
-// is turned to the direction, among axes and diagonals, whose poles lie farthest from every face
-// plane it could come near.
-Vec3 pole_axis(const Domain& domain, const Vec3& c, double r) {
-  static const Vec3 candidates[] = {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {1, -1, 0}, {1, 0, 1}, {1, 0, -1},
-                                    {0, 1, 1}, {0, 1, -1}, {1, 1, 1}, {1, 1, -1}, {1, -1, 1}, {-1, 1, 1}};
-  const Vec3 lo = domain.lower(), up = domain.upper();
-  Vec3 best{0, 0, 1};
-  double best_score = -1;
-  for (Vec3 u : candidates) {
-    u = u * (1.0 / norm(u));
-    double score = 1e300;
-    for (int sign : {-1, 1}) {
-      const Vec3 pole = c + u * (sign * r);
-      for (int a = 0; a < 3; ++a) score = std::min({score, std::abs(pole[a] - lo[a]), std::abs(pole[a] - up[a])});
-    }
-    if (score > best_score + 1e-12) {
-      best_score = score;
-      best = u;
-    }
-  }
-  return best;
-}
-
-int add_sphere(const Domain& domain, const Vec3& c, double r) {
-  const int tag = gmsh::model::occ::addSphere(c.x, c.y, c.z, r);
-  const Vec3 u = pole_axis(domain, c, r);
-  if (u.z < 1) {
-    // Rotate +z onto u about z x u.
-    const Vec3 axis{-u.y, u.x, 0};
-    gmsh::model::occ::rotate({{3, tag}}, c.x, c.y, c.z, axis.x, axis.y, axis.z, std::acos(std::clamp(u.z, -1.0, 1.0)));
-  }
-  return tag;
 }
 
 // Makes the surface mesh of every particle interface convex (sphere_surface_flips.hpp): a
@@ -206,55 +138,9 @@ TetMesh run(const Pack& pack, const GapDecision& decision, const MeshOptions& op
   gmsh::option::setNumber("Mesh.OptimizeThreshold", 0.3);
 
 
-  add_domain_solid(domain);
+  // The geometry: fragment for the spheres on the boundary, holes for the enclosed ones.
+  const std::map<int, Piece> volume_piece = build_pack_geometry(pack, decision, 100 * tol, progress).volume_piece;
   const auto periodic = domain.periodic_axes();
-  gmsh::vectorpair spheres;
-  std::vector<Piece> sphere_piece;
-  for (std::size_t i = 0; i < pack.size(); ++i) {
-    const double r = decision.radii[i];
-    if (r <= 0) continue;
-    const Vec3 c = domain.wrap(pack.centres[i]);
-    int range[3];
-    for (int a = 0; a < 3; ++a) range[a] = periodic[a] ? 1 : 0;
-    for (int sx = -range[0]; sx <= range[0]; ++sx)
-      for (int sy = -range[1]; sy <= range[1]; ++sy)
-        for (int sz = -range[2]; sz <= range[2]; ++sz) {
-          const Vec3 image = c + Vec3{sx * edges.x, sy * edges.y, sz * edges.z};
-          if (!reaches_domain(domain, image, r)) continue;
-          spheres.emplace_back(3, add_sphere(domain, image, r));
-          sphere_piece.push_back({decision.material[i], static_cast<std::int32_t>(i), image});
-        }
-  }
-  check_cancel(progress);
-  progress.update(0.05, "fragmenting the domain with " + std::to_string(spheres.size()) + " spheres");
-
-  gmsh::vectorpair pieces;
-  std::vector<gmsh::vectorpair> map;
-  std::map<int, Piece> volume_piece;
-  if (!spheres.empty()) {
-    gmsh::model::occ::fragment({{3, 1}}, spheres, pieces, map);
-    // Pieces of the domain solid are inside; a piece also listed under a sphere is that particle.
-    std::set<int> inside;
-    for (const auto& [dim, tag] : map[0]) inside.insert(tag);
-    for (int tag : inside) volume_piece[tag] = Piece{};
-    gmsh::vectorpair outside;
-    for (std::size_t k = 0; k < spheres.size(); ++k) {
-      for (const auto& [dim, tag] : map[k + 1]) {
-        if (inside.count(tag)) {
-          volume_piece[tag] = sphere_piece[k];
-        } else {
-          outside.emplace_back(dim, tag);
-        }
-      }
-    }
-    std::sort(outside.begin(), outside.end());
-    outside.erase(std::unique(outside.begin(), outside.end()), outside.end());
-    if (!outside.empty()) gmsh::model::occ::remove(outside, true);
-  } else {
-    volume_piece[1] = Piece{};
-  }
-  gmsh::model::occ::synchronize();
-  check_cancel(progress);
 
   // Surfaces: a boundary surface has one adjacent volume; an interface has a particle and binder.
   gmsh::vectorpair surfaces;
@@ -272,8 +158,8 @@ TetMesh run(const Pack& pack, const GapDecision& decision, const MeshOptions& op
       surface_tag[s] = side;
       side_surfaces[side].push_back(s);
     } else if (volumes.size() == 2) {
-      const Piece& a = volume_piece[volumes[0]];
-      const Piece& b = volume_piece[volumes[1]];
+      const Piece& a = volume_piece.at(volumes[0]);
+      const Piece& b = volume_piece.at(volumes[1]);
       verify((a.particle < 0) != (b.particle < 0), "an internal surface separates a particle from the binder");
       const Piece& particle = a.particle >= 0 ? a : b;
       surface_tag[s] = kInterfaceTagBase + particle.material;

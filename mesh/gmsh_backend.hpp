@@ -10,11 +10,11 @@
 
 namespace packforge::mesh::detail {
 
-/// Meshes @p pack at the radii of @p decision with gmsh: the domain is fragmented with every
-/// meshed sphere and, on periodic axes, each periodic image that reaches into the domain; pieces
-/// outside the domain are deleted (classified through the fragment map), opposite periodic faces
-/// are made periodic (setPeriodic, matched by bounding box), and the mesh is copied out into a
-/// TetMesh (triangles oriented, periodic pairs not yet filled).
+/// Meshes @p pack at the radii of @p decision with gmsh: the pack's conformal OpenCASCADE model
+/// (gmsh_geometry.hpp: the domain's faces cut by the spheres and periodic images that reach its
+/// boundary, the enclosed spheres as holes of the binder), opposite periodic faces made periodic
+/// (setPeriodic, matched by bounding box), and the mesh copied out into a TetMesh (triangles
+/// oriented, periodic pairs not yet filled).
 /// @param pack a well-formed periodic box, rigid box or cylinder pack
 /// @param decision the output of apply_gap_policy for @p pack
 /// @param options element_size, elements_per_circle, optimize

@@ -16,7 +16,7 @@ struct TangencyBand {
   /// A sphere that crosses a feature crosses it at this angle at least, radians: d <= r cos(angle).
   /// A face cut at a grazing angle leaves a binder (or particle) wedge of that angle, which no
   /// tetrahedron can fill with larger dihedral angles.
-  double crossing_angle = 0.35;  // 20 degrees
+  double crossing_angle = 0.5236;  // 30 degrees
   /// A sphere that misses a feature misses it by this fraction of its surface element size
   /// min(h, 2 pi r / n) at least: d >= r + clearance_fraction * size.
   double clearance_fraction = 0.3;

@@ -179,9 +179,57 @@ TEST(GmshBackend, SpheresGrazingPeriodicFacesEdgesAndCornersGiveNoSlivers) {
   EXPECT_EQ(result.quality.inverted, 0u);
   EXPECT_GE(result.quality.min_dihedral_deg, 5.0);
   RecordProperty("min_dihedral_deg", std::to_string(result.quality.min_dihedral_deg));
+  // Inscribed polyhedra at 16 elements per circle miss 4.5 to 5.3 % of a sphere's volume.
   for (std::size_t k = 1; k < result.exact_volumes.size(); ++k) {
-    EXPECT_NEAR(result.mesh_volumes[k] / result.exact_volumes[k], 1.0, 0.05) << k;
+    EXPECT_NEAR(result.mesh_volumes[k] / result.exact_volumes[k], 1.0, 0.07) << k;
   }
+}
+
+// Spheres that cross a periodic face at 21 to 29 degrees leave shallow caps on the other side
+// (thickness / cap radius = tan(angle / 2), 0.19 to 0.26), the last one also near an edge. At 16
+// elements per circle the 500-sphere benchmark had 2.5 deg slivers in such a cap at 20.5 deg, and
+// this pack 3.3 deg (with the 3-D fragment of the domain), when the nudge band was 20 deg; the
+// band is 30 deg now.
+class ShallowCaps : public ::testing::TestWithParam<double> {};
+
+TEST_P(ShallowCaps, GiveNoSlivers) {
+  Pack pack = testing::empty_pack(Domain::periodic_box({7, 7, 7}));
+  const double degrees[] = {21, 23, 25, 27, 29};
+  for (int k = 0; k < 5; ++k) {
+    const double d = std::cos(degrees[k] * std::numbers::pi / 180);  // centre to face, r = 1
+    // Alternating faces, spread out so that the spheres do not see each other.
+    const Vec3 c = k % 2 == 0 ? Vec3{d, 1.3 + 1.4 * k, 1.2 + 1.1 * k} : Vec3{1.3 + 1.4 * k, 7 - d, 5.8 - 1.1 * k};
+    pack.add(c, 1.0, static_cast<std::uint32_t>(k % 2));
+  }
+  NullProgress progress;
+  const MeshResult result = mesh_pack(pack, {.element_size = 1.5, .elements_per_circle = GetParam()}, progress);
+  EXPECT_EQ(result.quality.inverted, 0u);
+  EXPECT_GE(result.quality.min_dihedral_deg, 5.0);
+  RecordProperty("min_dihedral_deg", std::to_string(result.quality.min_dihedral_deg));
+  RecordProperty("nudged", std::to_string(result.gaps.nudged));
+}
+
+INSTANTIATE_TEST_SUITE_P(ElementsPerCircle, ShallowCaps, ::testing::Values(12.0, 16.0),
+                         [](const auto& p) { return std::to_string(static_cast<int>(p.param)); });
+
+// A pack whose gaps are not opened (min_gap 0) takes the 3-D fragment of the domain with every
+// sphere instead of the surface construction: the same invariants hold.
+TEST(GmshBackend, WithoutAGapTheDomainIsFragmentedWholeAndStaysConformal) {
+  const Domain domain = test_domain("periodic_box");
+  const Pack pack = random_pack(domain, 5, 8, 1.2, 2.0, 0.3);
+  NullProgress progress;
+  const MeshResult result = mesh_pack(pack, {.element_size = 1.5, .min_gap = 0.0}, progress);
+  EXPECT_EQ(result.gaps.min_gap, 0.0);
+  EXPECT_EQ(result.quality.inverted, 0u);
+  double total = 0;
+  for (std::size_t k = 0; k < result.mesh_volumes.size(); ++k) {
+    total += result.mesh_volumes[k];
+    if (result.exact_volumes[k] > 0) EXPECT_NEAR(result.mesh_volumes[k] / result.exact_volumes[k], 1.0, 0.07) << k;
+  }
+  EXPECT_NEAR(total / domain.volume(), 1.0, 1e-6);
+  EXPECT_GT(result.mesh.periodic_pairs.size(), 30u);
+  std::set<std::int32_t> particles(result.mesh.tet_particle.begin(), result.mesh.tet_particle.end());
+  EXPECT_EQ(particles.size(), pack.size() + 1);
 }
 
 TEST(GmshBackend, CancelledProgressStops) {
