@@ -230,16 +230,17 @@ PackGeometry build_pack_geometry(const Pack& pack, const GapDecision& decision, 
   std::vector<Cutting> cutting;
   gmsh::vectorpair solids;  // the 3-D path's tools
   std::vector<Piece> solid_piece;
-  std::vector<std::pair<int, Piece>> enclosed;  // sphere volume -> particle
-  std::vector<int> enclosed_surface;
+  // Enclosed spheres are added only after the cut: gmsh checks every face it unbinds against
+  // every bound volume (and every curve against every bound face), so each sphere present
+  // during the fragment and the clean-up would cost there once per cut piece.
+  std::vector<std::pair<double, Piece>> enclosed;  // radius, particle
   for (std::size_t i = 0; i < pack.size(); ++i) {
     const double r = decision.radii[i];
     if (r <= 0) continue;
     const Vec3 c = domain.wrap(pack.centres[i]);
     const Piece piece{decision.material[i], static_cast<std::int32_t>(i), c};
     if (separated && clear_of_boundary(domain, c, r, margin)) {
-      enclosed.emplace_back(add_sphere(domain, c, r), piece);
-      enclosed_surface.push_back(gmsh::model::occ::getMaxTag(2));  // a sphere has one face
+      enclosed.emplace_back(r, piece);
       continue;
     }
     int range[3];
@@ -302,20 +303,25 @@ PackGeometry build_pack_geometry(const Pack& pack, const GapDecision& decision, 
   // faces, so that neighbouring volumes no longer shared them: it is off while the volumes are
   // built (the mesh needs the shared faces, not the shells' orientation).
   gmsh::option::setNumber("Geometry.OCCAutoFix", 0);
-  int next_shell = gmsh::model::occ::getMaxTag(-2) + 1;
+  auto new_loop = [](const std::vector<int>& surfaces) {
+    return gmsh::model::occ::addSurfaceLoop(surfaces, gmsh::model::occ::getMaxTag(-2) + 1);
+  };
   std::vector<int> binder_outer = remainder;
   for (const auto& c : cutting) {
     std::vector<int> shell = c.inside;
     shell.insert(shell.end(), c.discs.begin(), c.discs.end());
     binder_outer.insert(binder_outer.end(), c.inside.begin(), c.inside.end());
-    const int loop = gmsh::model::occ::addSurfaceLoop(shell, next_shell++);
-    out.volume_piece[gmsh::model::occ::addVolume({loop})] = c.piece;
+    out.volume_piece[gmsh::model::occ::addVolume({new_loop(shell)})] = c.piece;
   }
-  std::vector<int> binder_shells{gmsh::model::occ::addSurfaceLoop(binder_outer, next_shell++)};
-  for (int surface : enclosed_surface) binder_shells.push_back(gmsh::model::occ::addSurfaceLoop({surface}, next_shell++));
+  std::vector<int> binder_shells{new_loop(binder_outer)};
+  for (const auto& [r, piece] : enclosed) {
+    const int volume = add_sphere(domain, piece.centre, r);
+    out.volume_piece[volume] = piece;
+    const int surface = gmsh::model::occ::getMaxTag(2);  // a sphere has one face, the newest
+    binder_shells.push_back(new_loop({surface}));
+  }
   out.volume_piece[gmsh::model::occ::addVolume(binder_shells)] = Piece{};
   gmsh::option::setNumber("Geometry.OCCAutoFix", 1);
-  for (const auto& [tag, piece] : enclosed) out.volume_piece[tag] = piece;
   out.fragmented = cutting.size();
   out.enclosed = enclosed.size();
   gmsh::model::occ::synchronize();
