@@ -134,8 +134,12 @@ TetMesh mesh_with_cgal(const Pack& pack, const GapDecision& decision, const Mesh
     const auto features = domain_features(domain, chord);
     cgal_domain.add_features(features.begin(), features.end());
     namespace np = CGAL::parameters;
+    // A circumradius-to-shortest-edge bound of 2 (the smallest for which Delaunay refinement is
+    // proved to end, Shewchuk 1998) rather than 3: with perturb and exude the smallest dihedral
+    // angle of the test packs went from 4.4 to 6.3-7.1 deg at the same run time. ODT smoothing
+    // reached 8.9-9.4 deg but moved vertices off the box faces (total volume off by 4e-4).
     const Criteria criteria(np::edge_size = chord, np::facet_angle = 25, np::facet_size = h,
-                            np::facet_distance = facet_distance, np::cell_radius_edge_ratio = 3, np::cell_size = h);
+                            np::facet_distance = facet_distance, np::cell_radius_edge_ratio = 2, np::cell_size = h);
     progress.update(0.1, "CGAL Mesh_3");
     // Mesh_3 draws from CGAL's default generator (initial points, perturbation): reseed it so that
     // the same pack gives the same mesh on every call, not only in a fresh process.

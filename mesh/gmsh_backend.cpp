@@ -173,11 +173,17 @@ TetMesh run(const Pack& pack, const GapDecision& decision, const MeshOptions& op
     std::vector<double> affine = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
     affine[4 * a + 3] = edges[a];
     const auto& lower = side_surfaces[1 + 2 * a];
+    // Each box once: OpenCASCADE computes a face's box on every call, and the search is
+    // quadratic in the surfaces per face (a few hundred on a 5000-sphere pack).
+    std::vector<BoundingBox> lower_box;
+    lower_box.reserve(lower.size());
+    for (int master : lower) lower_box.push_back(bounding_box(2, master));
     for (int slave : side_surfaces[2 + 2 * a]) {
       const BoundingBox bs = bounding_box(2, slave);
       int found = -1;
-      for (int master : lower) {
-        const BoundingBox bm = bounding_box(2, master);
+      for (std::size_t m = 0; m < lower.size(); ++m) {
+        const int master = lower[m];
+        const BoundingBox& bm = lower_box[m];
         bool same = true;
         for (int k = 0; k < 3 && same; ++k) {
           const double shift = k == a ? edges[a] : 0.0;

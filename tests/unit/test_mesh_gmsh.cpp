@@ -61,8 +61,9 @@ TEST_P(BackendDomains, MeshInvariantsHold) {
   // No inverted elements, a usable minimum dihedral angle.
   EXPECT_EQ(result.quality.inverted, 0u);
   // Measured with gmsh 5.1 to 12.2 degrees on these packs (gap sizing, turned sphere poles, nudges,
-  // convex sphere patches; 4.6 before the last two), with CGAL 4.4: the bounds leave margin.
-  EXPECT_GT(result.quality.min_dihedral_deg, backend == MeshBackend::gmsh ? 4.5 : 3.0);
+  // convex sphere patches; 4.6 before the last two), with CGAL 6.3 and 7.1 (4.4 with a radius-edge
+  // bound of 3 instead of 2): the bounds leave margin.
+  EXPECT_GT(result.quality.min_dihedral_deg, backend == MeshBackend::gmsh ? 4.5 : 5.0);
   RecordProperty("min_dihedral_deg", std::to_string(result.quality.min_dihedral_deg));
   RecordProperty("tets", std::to_string(mesh.tets.size()));
 
