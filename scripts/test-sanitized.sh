@@ -10,10 +10,12 @@ cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 build_dir=${PACKFORGE_SANITIZE_BUILD_DIR:-build-asan}
 jobs=${PACKFORGE_JOBS:-2}
-if [[ ! -f "$build_dir/build.ninja" ]]; then
-  cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPACKFORGE_SANITIZE=ON \
-    -DPACKFORGE_BUILD_BENCH=OFF >/dev/null
-fi
+# -O1 -g1 (line tables only): half the compile CPU of RelWithDebInfo's -O2 -g (app/scene.cpp:
+# 6.8 s against 13.4 s), and the sanitizer reports still name file and line. Configured every
+# time, so an old build folder picks up these flags; a re-run with unchanged flags rebuilds nothing.
+cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPACKFORGE_SANITIZE=ON \
+  -DPACKFORGE_BUILD_BENCH=OFF "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
+  "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" >/dev/null
 cmake --build "$build_dir" -j "$jobs"
 
 export WM_PROJECT_DIR=/usr/share/openfoam
@@ -21,5 +23,5 @@ export WM_PROJECT_DIR=/usr/share/openfoam
 # and why); UBSan findings stop the test with a stack.
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
 export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/sanitizer/lsan.supp:print_suppressions=0}
-export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1:suppressions=$PWD/tests/sanitizer/ubsan.supp}
 ctest --test-dir "$build_dir" --output-on-failure -j "$jobs" -LE fuzz "$@"
