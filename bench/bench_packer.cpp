@@ -11,9 +11,11 @@
 ///
 /// replay runs the monodisperse case (epsilon 0, no cap) to the last resynchronisation at or
 /// before events_before, keeps that state in state_file (read back if it exists, so that every
-/// build times the same start), resumes from it for events_timed events and prints one line:
-/// CPU seconds, events, CPU microseconds per event, peak RSS. The event sequence after the start
-/// depends only on the state, so two builds that replay identically time the same work.
+/// build times the same start), resumes from it for events_timed events and prints one CSV row
+/// (replay, n, T0, start_event, phi at the end, events, cpu_s, us_per_event, events_per_cpu_s,
+/// peak_rss_kB; the CPU time includes the rebuild at the start and the final validation). The
+/// event sequence after the start depends only on the state, so two builds that replay
+/// identically time the same work.
 #include <sys/resource.h>
 
 #include <chrono>
@@ -106,11 +108,10 @@ int replay(std::size_t n, double t0, std::uint64_t before, std::uint64_t timed, 
   const PackResult r = resume(o, start, progress);
   const double cpu = cpu_seconds() - cpu_before;
   const auto events = r.events - start.events;
-  std::printf("replay N %zu from event %llu (phi %.4f): %llu events in %.2f CPU s, %.3f us/event, %.3f M events/s, "
-              "peak RSS %ld kB\n",
-              n, static_cast<unsigned long long>(start.events), r.packing_fraction,
+  std::printf("replay,%zu,%g,%llu,%.5f,%llu,%.2f,%.3f,%.0f,%ld\n", n, t0,
+              static_cast<unsigned long long>(start.events), r.packing_fraction,
               static_cast<unsigned long long>(events), cpu, 1e6 * cpu / static_cast<double>(events),
-              static_cast<double>(events) / cpu / 1e6, peak_kilobytes());
+              static_cast<double>(events) / cpu, peak_kilobytes());
   return 0;
 }
 
