@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-/// @file The event queue of the event-driven packer: an indexed binary min-heap holding one
+/// @file The event queue of the event-driven packer: an indexed 4-ary min-heap holding one
 /// predicted event time per particle, with update-key (seed paper, section III: "a priority queue
 /// for event handling").
 #pragma once
