@@ -110,7 +110,7 @@ TEST(Domain, PeriodicImagesAreThoseThatReachTheCell) {
   EXPECT_DOUBLE_EQ(cyl[1].x, 0.9);
   // Against brute force over random centres and reaches (as sets: the order is the visitor's).
   std::uint64_t s = 12345;
-  auto next = [&] { return (s = s * 6364136223846793005ULL + 1442695040888963407ULL) / 18446744073709551616.0; };
+  auto next = [&] { return static_cast<double>(s = s * 6364136223846793005ULL + 1442695040888963407ULL) / 18446744073709551616.0; };
   for (int t = 0; t < 500; ++t) {
     const Vec3 c{6 * next() - 3, 9 * next() - 3, 12 * next() - 4};
     const double reach = 2.5 * next();

@@ -225,7 +225,9 @@ TEST(GmshBackend, WithoutAGapTheDomainIsFragmentedWholeAndStaysConformal) {
   double total = 0;
   for (std::size_t k = 0; k < result.mesh_volumes.size(); ++k) {
     total += result.mesh_volumes[k];
-    if (result.exact_volumes[k] > 0) EXPECT_NEAR(result.mesh_volumes[k] / result.exact_volumes[k], 1.0, 0.07) << k;
+    if (result.exact_volumes[k] > 0) {
+      EXPECT_NEAR(result.mesh_volumes[k] / result.exact_volumes[k], 1.0, 0.07) << k;
+    }
   }
   EXPECT_NEAR(total / domain.volume(), 1.0, 1e-6);
   EXPECT_GT(result.mesh.periodic_pairs.size(), 30u);
