@@ -16,8 +16,6 @@ cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 build_dir=${PACKFORGE_SANITIZE_BUILD_DIR:-build-asan}
 jobs=${PACKFORGE_JOBS:-2}
-packer_tests=(test_pack_model test_ls_units test_ls_oracle test_ls_pack test_ls_checkpoint
-              test_stats_lattices test_stats_contacts test_stats_rdf test_stats_density)
 packer_only=0
 if [[ ${1:-} == --packer ]]; then
   packer_only=1
@@ -30,6 +28,12 @@ cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DPACKFORG
   -DPACKFORGE_BUILD_BENCH=OFF "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" \
   "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG" >/dev/null
 if ((packer_only)); then
+  # The fast test programs that link the packer library alone; tests/CMakeLists.txt writes the list.
+  mapfile -t packer_tests < "$build_dir/packer_unit_tests.txt"
+  if ((${#packer_tests[@]} == 0)); then
+    echo "sanitized packer tests: $build_dir/packer_unit_tests.txt lists no program" >&2
+    exit 1
+  fi
   cmake --build "$build_dir" -j "$jobs" --target "${packer_tests[@]}"
 else
   cmake --build "$build_dir" -j "$jobs"

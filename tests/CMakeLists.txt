@@ -10,6 +10,11 @@ function(packforge_test name)
     set(labels ${ARG_LABELS})
   endif()
   gtest_discover_tests(${name} PROPERTIES LABELS "${labels}" DISCOVERY_TIMEOUT 60)
+  # The fast programs of the packer library alone are what CI also runs sanitized
+  # (scripts/test-sanitized.sh --packer reads the list written below), so a new one joins by itself.
+  if(ARG_LIBS STREQUAL "packforge::packer" AND NOT "slow" IN_LIST labels)
+    set_property(GLOBAL APPEND PROPERTY PACKFORGE_PACKER_UNIT_TESTS ${name})
+  endif()
 endfunction()
 
 packforge_test(test_pack_model
@@ -41,3 +46,8 @@ include(voxel_tests.cmake)
 include(mesh_tests.cmake)
 
 include(report_tests.cmake)
+
+# One program name per line, for scripts/test-sanitized.sh --packer.
+get_property(packer_unit_tests GLOBAL PROPERTY PACKFORGE_PACKER_UNIT_TESTS)
+list(JOIN packer_unit_tests "\n" packer_unit_tests_lines)
+file(WRITE ${CMAKE_BINARY_DIR}/packer_unit_tests.txt "${packer_unit_tests_lines}\n")
