@@ -85,8 +85,10 @@ void rasterize(const Pack& pack, const std::vector<std::uint32_t>& resolved,
   const double h = grid.voxel_size;
   for (std::size_t n = 0; n < images.size(); ++n) {
     const auto& im = images[n];
-    const int k0 = std::max(0, static_cast<int>(std::floor((im.centre.z - im.radius - grid.origin.z) / h)));
-    const int k1 = std::min(grid.counts[2] - 1, static_cast<int>(std::floor((im.centre.z + im.radius - grid.origin.z) / h)));
+    // Clamped as doubles before the cast: a layer index outside int's range is never formed.
+    const double top = grid.counts[2] - 1;
+    const int k0 = static_cast<int>(std::clamp(std::floor((im.centre.z - im.radius - grid.origin.z) / h), 0.0, top + 1));
+    const int k1 = static_cast<int>(std::clamp(std::floor((im.centre.z + im.radius - grid.origin.z) / h), -1.0, top));
     for (int s = k0 / layers_per_slab; s <= k1 / layers_per_slab && s < n_slabs; ++s) {
       slab_images[static_cast<std::size_t>(s)].push_back(static_cast<std::uint32_t>(n));
     }
