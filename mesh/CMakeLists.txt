@@ -9,6 +9,7 @@ target_sources(packforge_mesh PRIVATE
   tet_mesh.cpp
   mesh_options.cpp
   gap_policy.cpp
+  gap_merge.cpp
   periodic_nudge.cpp
   mesh_quality.cpp
   periodic_pairs.cpp
@@ -17,6 +18,6 @@ target_sources(packforge_mesh PRIVATE
   mesh_pack.cpp
 )
 # The gmsh (OpenCASCADE) backend, in its own translation unit.
-target_sources(packforge_mesh PRIVATE gmsh_backend.cpp gmsh_geometry.cpp)
+target_sources(packforge_mesh PRIVATE gmsh_backend.cpp gmsh_geometry.cpp gmsh_necks.cpp)
 # The CGAL Mesh_3 backend, in its own translation unit (about a minute to compile).
 target_sources(packforge_mesh PRIVATE cgal_backend.cpp)

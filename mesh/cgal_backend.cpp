@@ -20,6 +20,7 @@
 #include <numbers>
 #include <vector>
 
+#include "mesh/gap_merge.hpp"
 #include "packer/errors.hpp"
 #include "packer/pair_search.hpp"
 
@@ -35,10 +36,21 @@ using C3t3 = CGAL::Mesh_complex_3_in_triangulation_3<Tr, Domain3::Corner_index, 
 using Criteria = CGAL::Mesh_criteria_3<Tr>;
 using Polyline = std::vector<Point>;
 
-// The labeled function: 0 outside the domain, 1 binder, 2 + i inside particle i (meshed radius).
+// The labeled function: 0 outside the domain, 1 binder, 2 + i inside particle i (meshed radius,
+// and under the merge policy the necks particle i owns: gap_merge.hpp).
 class PackLabels {
  public:
-  PackLabels(const Pack& pack, const GapDecision& decision) : pack_(pack), decision_(decision), search_(pack_, 1.0, 0.0) {}
+  PackLabels(const Pack& pack, const GapDecision& decision)
+      : pack_(pack), decision_(decision), search_(pack_, 1.0, 0.0), owned_(pack.size()) {
+    for (const auto& neck : decision.necks) {
+      owned_[neck.owner].push_back(&neck);
+      // A point of the neck outside both spheres lies within r_owner + L + a of the owner's
+      // centre, L = d - sqrt(r_i^2 - a^2) - sqrt(r_j^2 - a^2) the neck's length at its wall.
+      const double ri = decision.radii[neck.owner], rj = decision.radii[neck.other], a = neck.radius;
+      const double wall = norm(neck.axis) - std::sqrt(ri * ri - a * a) - std::sqrt(rj * rj - a * a);
+      neck_reach_ = std::max(neck_reach_, wall + a);
+    }
+  }
   int operator()(const Point& p) const {
     const Vec3 x{p.x(), p.y(), p.z()};
     const Domain& d = pack_.domain;
@@ -53,6 +65,14 @@ class PackLabels {
       const double r = decision_.radii[n.j];
       if (r > 0 && n.distance <= r) label = static_cast<int>(n.j) + 2;
     });
+    if (label == 1 && neck_reach_ > 0) {
+      search_.for_each_near(x, neck_reach_, 0, [&](const NearPair& n) {
+        if (label != 1) return;
+        for (const Neck* neck : owned_[n.j]) {
+          if (in_neck_cylinder(*neck, n.displacement * -1.0)) label = static_cast<int>(n.j) + 2;
+        }
+      });
+    }
     return label;
   }
 
@@ -60,7 +80,37 @@ class PackLabels {
   const Pack& pack_;
   const GapDecision& decision_;
   PairSearch search_;
+  std::vector<std::vector<const Neck*>> owned_;
+  double neck_reach_ = 0;
 };
+
+// Under the merge policy, the two circles where each neck's cylinder meets its spheres: the
+// surface has a crease there (and the other sphere's circle is where three labels meet), which
+// Mesh_3 follows only as protected polyline features. Closed, sampled like the cylinder ends.
+void add_neck_features(std::list<Polyline>& features, const Pack& pack, const GapDecision& decision, double edge) {
+  for (const auto& neck : decision.necks) {
+    const Vec3 c = pack.centres[neck.owner];
+    const double d = norm(neck.axis), a = neck.radius;
+    const Vec3 u = neck.axis * (1.0 / d);
+    // An orthonormal pair across the axis.
+    const Vec3 helper = std::abs(u.x) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
+    Vec3 e1{u.y * helper.z - u.z * helper.y, u.z * helper.x - u.x * helper.z, u.x * helper.y - u.y * helper.x};
+    e1 = e1 * (1.0 / norm(e1));
+    const Vec3 e2{u.y * e1.z - u.z * e1.y, u.z * e1.x - u.x * e1.z, u.x * e1.y - u.y * e1.x};
+    const double ri = decision.radii[neck.owner], rj = decision.radii[neck.other];
+    const int n = std::max(32, static_cast<int>(std::ceil(2 * std::numbers::pi * a / (0.25 * edge))));
+    for (double along : {std::sqrt(ri * ri - a * a), d - std::sqrt(rj * rj - a * a)}) {
+      Polyline circle;
+      for (int k = 0; k < n; ++k) {
+        const double t = 2 * std::numbers::pi * k / n;
+        const Vec3 p = c + u * along + e1 * (a * std::cos(t)) + e2 * (a * std::sin(t));
+        circle.emplace_back(p.x, p.y, p.z);
+      }
+      circle.push_back(circle.front());
+      features.push_back(circle);
+    }
+  }
+}
 
 std::list<Polyline> domain_features(const Domain& domain, double edge) {
   std::list<Polyline> features;
@@ -119,6 +169,7 @@ TetMesh mesh_with_cgal(const Pack& pack, const GapDecision& decision, const Mesh
   const double h = options.element_size;
   double r_min = 1e300;
   for (double r : decision.radii) if (r > 0) r_min = std::min(r_min, r);
+  for (const auto& neck : decision.necks) r_min = std::min(r_min, neck.radius);  // a neck's curvature
   if (r_min == 1e300) r_min = h;
   // Curvature rule: a chord of 2 pi r / n on the smallest sphere has sagitta a^2 / (8 r).
   const double chord = std::min(h, 2 * std::numbers::pi * r_min / options.elements_per_circle);
@@ -131,7 +182,8 @@ TetMesh mesh_with_cgal(const Pack& pack, const GapDecision& decision, const Mesh
   try {
     const PackLabels labels(pack, decision);
     Domain3 cgal_domain(labels, box, CGAL::parameters::relative_error_bound = 1e-7);
-    const auto features = domain_features(domain, chord);
+    auto features = domain_features(domain, chord);
+    add_neck_features(features, pack, decision, chord);
     cgal_domain.add_features(features.begin(), features.end());
     namespace np = CGAL::parameters;
     // A circumradius-to-shortest-edge bound of 2 (the smallest for which Delaunay refinement is
@@ -187,7 +239,15 @@ TetMesh mesh_with_cgal(const Pack& pack, const GapDecision& decision, const Mesh
       const Vec3 centroid = (p0 + p1 + p2) * (1.0 / 3.0);
       Vec3 outward;
       std::int32_t tag, particle = -1;
-      if (a == 0 || b == 0) {
+      if (a >= 2 && b >= 2) {
+        // Two particles of one merged body: an interface only between two materials, named by
+        // the higher material's particle (oriented afterwards by orient_contact_triangles).
+        if (material_of(a) == material_of(b)) continue;
+        const int named = material_of(a) > material_of(b) ? a : b;
+        particle = named - 2;
+        tag = contact_tag(material_of(a), material_of(b));
+        outward = normal;
+      } else if (a == 0 || b == 0) {
         tag = side_of(domain, centroid, tol);
         if (tag == static_cast<std::int32_t>(Side::cylinder_wall)) {
           outward = {centroid.x, centroid.y, 0};

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-/// @file The shrink policy, the cutoff and the blended binder.
+/// @file The shrink and merge policies, the cutoff and the blended binder.
 #include "mesh/gap_policy.hpp"
 
 #include <algorithm>
@@ -133,7 +133,9 @@ GapDecision apply_gap_policy(const Pack& pack, const MeshOptions& options) {
   }
 
   const double g_cap = options.min_gap.value_or(options.default_gap_fraction * options.element_size);
-  // Nudge first (no volume change), then shrink what is still too near, at the moved centres.
+  const bool merging = options.gap_policy == GapPolicy::merge;
+  // Nudge first (no volume change), then shrink (or merge) what is still too near, at the moved
+  // centres.
   std::vector<double> surface_size(n);
   for (std::size_t i = 0; i < n; ++i) {
     surface_size[i] = std::min(options.element_size, 2 * std::numbers::pi * resolved[i] / options.elements_per_circle);
@@ -156,9 +158,35 @@ GapDecision apply_gap_policy(const Pack& pack, const MeshOptions& options) {
   };
   nudge_from(resolved);
 
-  auto largest_change = [&](const std::vector<double>& r) {
+  // Under merge, the pairs closer than g get necks and only the refused ones are shrunk.
+  struct Outcome {
+    std::vector<double> radii;
+    std::vector<MergeCandidate> joined;
+    std::vector<Neck> necks;
+    std::size_t unmerged = 0;
+  };
+  auto apply = [&](double g, double fraction) {
+    Outcome o;
+    if (!merging) {
+      o.radii = shrink(moved, resolved, pairs, g);
+      return o;
+    }
+    std::vector<MergeCandidate> candidates;
+    candidates.reserve(pairs.size());
+    for (const auto& p : pairs) candidates.push_back({p.i, p.j, p.distance});
+    MergePlan plan = plan_merges(moved, resolved, candidates, g, fraction);
+    std::vector<Candidate> to_shrink;
+    for (const auto& p : plan.unmerged) to_shrink.push_back({p.i, p.j, p.distance});
+    o.radii = shrink(moved, resolved, to_shrink, g);
+    o.unmerged = plan.unmerged.size();
+    o.necks = build_necks(moved, o.radii, plan.joined, fraction);
+    o.joined = std::move(plan.joined);
+    return o;
+  };
+  auto largest_change = [&](const Outcome& o) {
     std::vector<double> v(m, 0.0);
-    for (std::size_t i = 0; i < n; ++i) v[out.material[i]] += sphere_volume(r[i]);
+    for (std::size_t i = 0; i < n; ++i) v[out.material[i]] += sphere_volume(o.radii[i]);
+    for (const auto& neck : o.necks) v[out.material[neck.owner]] += neck.volume;
     double worst = 0;
     for (std::size_t k = 1; k < m; ++k) {
       if (v_resolved[k] > 0) worst = std::max(worst, std::abs(v[k] - v_resolved[k]) / v_resolved[k]);
@@ -167,29 +195,61 @@ GapDecision apply_gap_policy(const Pack& pack, const MeshOptions& options) {
   };
 
   double g = g_cap;
-  std::vector<double> r = shrink(moved, resolved, pairs, g);
-  if (!options.min_gap && largest_change(r) > options.max_fraction_change) {
-    // The change grows with g: bisect for the largest g within the allowed change.
-    double good = 0, bad = g_cap;
-    for (int it = 0; it < 40; ++it) {
-      const double mid = 0.5 * (good + bad);
-      (largest_change(shrink(moved, resolved, pairs, mid)) <= options.max_fraction_change ? good : bad) = mid;
+  double fraction = options.neck_fraction;
+  Outcome o = apply(g, fraction);
+  if (!options.min_gap && largest_change(o) > options.max_fraction_change) {
+    if (!merging) {
+      // The change grows with g: bisect for the largest g within the allowed change.
+      double good = 0, bad = g_cap;
+      for (int it = 0; it < 40; ++it) {
+        const double mid = 0.5 * (good + bad);
+        (largest_change(apply(mid, fraction)) <= options.max_fraction_change ? good : bad) = mid;
+      }
+      g = good;
+    } else {
+      // The necks' volume grows like f^4: bisect for the largest fraction within the allowed
+      // change, down to the thinnest neck that still meshes well.
+      const double floor = std::min(kSmallestNeckFraction, options.neck_fraction);
+      if (largest_change(apply(g, floor)) > options.max_fraction_change) {
+        fraction = floor;
+      } else {
+        double good = floor, bad = options.neck_fraction;
+        for (int it = 0; it < 30; ++it) {
+          const double mid = 0.5 * (good + bad);
+          (largest_change(apply(g, mid)) <= options.max_fraction_change ? good : bad) = mid;
+        }
+        fraction = good;
+      }
     }
-    g = good;
-    r = shrink(moved, resolved, pairs, g);
+    o = apply(g, fraction);
   }
   // The shrink may have taken a crossing sphere back into a band: nudge again at the meshed radii.
-  nudge_from(r);
-  r = shrink(moved, resolved, pairs, g);
+  nudge_from(o.radii);
+  o = apply(g, fraction);
+  const std::vector<double>& r = o.radii;
   out.min_gap = g;
   out.radii = r;
   out.centres = moved.centres;
+  out.policy = options.gap_policy;
+  if (merging) {
+    out.necks = std::move(o.necks);
+    out.unmerged = o.unmerged;
+    out.neck_fraction = fraction;
+    MergedBodies bodies = merged_bodies(n, out.necks);
+    out.body = std::move(bodies.body);
+    out.bodies = bodies.count;
+    out.largest_body = bodies.largest;
+  }
 
-  std::vector<double> v_meshed(m, 0.0);
+  std::vector<double> v_meshed(m, 0.0), v_necks(m, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
     v_meshed[out.material[i]] += sphere_volume(r[i]);
     if (resolved[i] > 0 && r[i] < resolved[i]) ++out.shrunk;
     if (resolved[i] > 0 && r[i] <= 0) ++out.dropped;
+  }
+  for (const auto& neck : out.necks) {
+    v_meshed[out.material[neck.owner]] += neck.volume;
+    v_necks[out.material[neck.owner]] += neck.volume;
   }
   double particles_meshed = 0, particles_pack = 0, particles_resolved = 0, cut_total = 0;
   out.fractions.resize(m);
@@ -199,6 +259,7 @@ GapDecision apply_gap_policy(const Pack& pack, const MeshOptions& options) {
     f.in_pack = v_pack[k] / volume;
     f.resolved = v_resolved[k] / volume;
     f.meshed = v_meshed[k] / volume;
+    f.necks = v_necks[k] / volume;
     f.relative_change = f.resolved > 0 ? (f.meshed - f.resolved) / f.resolved : 0.0;
     out.largest_relative_change = std::max(out.largest_relative_change, std::abs(f.relative_change));
     particles_meshed += v_meshed[k];

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "mesh/gap_merge.hpp"
 #include "mesh/mesh_options.hpp"
 #include "mesh/tet_mesh.hpp"
 #include "packer/pack.hpp"
@@ -20,7 +21,10 @@ struct MaterialFraction {
   std::string material;
   double in_pack = 0;   ///< every particle of the pack
   double resolved = 0;  ///< particles at or above the cutoff, original radii
-  double meshed = 0;    ///< resolved particles at their shrunk radii (the exact target of the mesh)
+  /// Resolved particles at their meshed (shrunk) radii, plus the necks they own under the merge
+  /// policy: the exact target of the mesh.
+  double meshed = 0;
+  double necks = 0;     ///< the necks' part of meshed (merge policy; 0 under shrink)
   /// (meshed - resolved) / resolved, 0 when nothing is resolved: the change the gap policy made.
   double relative_change = 0;
 };
@@ -42,9 +46,18 @@ struct GapDecision {
   std::size_t stuck = 0;     ///< particles near tangency that no move freed (shrunk instead)
   double largest_nudge = 0;  ///< longest such move, world units
   double largest_relative_change = 0;  ///< max over particle materials of |relative_change|
+
+  // The merge policy (empty or 0 under shrink).
+  GapPolicy policy = GapPolicy::shrink;  ///< the policy applied
+  std::vector<Neck> necks;               ///< one per joined pair, at the meshed radii and centres
+  std::vector<std::int32_t> body;        ///< per particle: merged body index, -1 without a neck
+  std::size_t bodies = 0;        ///< merged bodies (two or more particles)
+  std::size_t largest_body = 0;  ///< particles in the largest merged body
+  std::size_t unmerged = 0;      ///< pairs below g_min whose neck was refused (shrunk instead)
+  double neck_fraction = 0;      ///< neck radius / smaller radius of its pair, as applied
 };
 
-/// Applies the cutoff and the shrink policy of @p options to @p pack.
+/// Applies the cutoff and the gap policy of @p options (shrink or merge) to @p pack.
 ///
 /// First, each sphere whose surface grazes a periodic face, edge or corner (periodic_nudge.hpp:
 /// crossing it at less than 30 degrees, or missing it by less than 0.3 surface elements) is moved
@@ -55,10 +68,20 @@ struct GapDecision {
 /// proportion to the radii; rigid walls need r_i' <= clearance_i - g; a sphere whose surface
 /// passes within g/2 of a periodic face, edge or corner (a near-tangency that would leave a sliver
 /// disc on the face) is shrunk to clear it by g/2.
+/// Under the merge policy the pairs closer than g are joined by necks instead (gap_merge.hpp:
+/// plan_merges; the pairs it refuses are shrunk as above), and walls and periodic features are
+/// cleared as above. The necks add volume; with the default g_min, when the largest change of a
+/// material exceeds max_fraction_change, the neck fraction is lowered (bisection) towards
+/// kSmallestNeckFraction, and what remains is reported.
 /// @param pack a well-formed pack (check_well_formed)
 /// @param options element_size, min_gap, cutoff_diameter, default_gap_fraction, max_fraction_change
 /// @throws ScenarioError for invalid options
 GapDecision apply_gap_policy(const Pack& pack, const MeshOptions& options);
+
+/// The thinnest neck the merge policy's volume budget may choose, as a fraction of the smaller
+/// radius: below it the binder groove beside the neck wall (a^2 / (2 r_red) thick) gets thinner
+/// than the surface elements by far, and the mesh grows slivers there.
+inline constexpr double kSmallestNeckFraction = 0.15;
 
 /// The binder blended with unresolved particles: density by volume, heat capacity by mass,
 /// conductivity by the Maxwell-Garnett (Maxwell-Eucken) rule for spherical inclusions

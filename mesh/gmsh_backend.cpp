@@ -160,6 +160,15 @@ TetMesh run(const Pack& pack, const GapDecision& decision, const MeshOptions& op
     } else if (volumes.size() == 2) {
       const Piece& a = volume_piece.at(volumes[0]);
       const Piece& b = volume_piece.at(volumes[1]);
+      if (a.particle >= 0 && b.particle >= 0) {
+        // Two particles of one merged body (gap policy "merge"): a material interface only
+        // between two materials, named by the higher material's particle (tet_mesh.hpp).
+        if (a.material != b.material) {
+          surface_tag[s] = contact_tag(a.material, b.material);
+          surface_piece[s] = a.material > b.material ? a : b;
+        }
+        continue;
+      }
       verify((a.particle < 0) != (b.particle < 0), "an internal surface separates a particle from the binder");
       const Piece& particle = a.particle >= 0 ? a : b;
       surface_tag[s] = kInterfaceTagBase + particle.material;
@@ -206,7 +215,15 @@ TetMesh run(const Pack& pack, const GapDecision& decision, const MeshOptions& op
   progress.update(0.15, "meshing surfaces");
   gmsh::model::mesh::generate(2);
   check_cancel(progress);
-  const std::size_t flips = convexify_particle_surfaces(surface_piece);
+  // Only sphere patches facing the binder (not merged necks' cylinder walls, nor contact caps,
+  // which lie on the other particle's sphere).
+  std::map<int, Piece> sphere_patches;
+  for (const auto& [surface, piece] : surface_piece) {
+    std::string type;
+    gmsh::model::getType(2, surface, type);
+    if (!is_contact_tag(surface_tag.at(surface)) && type == "Sphere") sphere_patches.emplace(surface, piece);
+  }
+  const std::size_t flips = convexify_particle_surfaces(sphere_patches);
   progress.update(0.35, std::to_string(flips) + " reflex surface edges flipped");
   progress.update(0.4, "meshing volumes");
   gmsh::model::mesh::generate(3);

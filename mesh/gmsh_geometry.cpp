@@ -9,6 +9,7 @@
 #include <cmath>
 #include <vector>
 
+#include "mesh/gmsh_necks.hpp"
 #include "packer/errors.hpp"
 
 namespace packforge::mesh::detail {
@@ -218,8 +219,11 @@ PackGeometry build_pack_geometry(const Pack& pack, const GapDecision& decision, 
   const Vec3 edges = domain.edge_lengths();
   const auto periodic = domain.periodic_axes();
   // The surface path needs every sphere separated from every other (min_gap is the least
-  // surface gap of any pair); otherwise every sphere goes through the 3-D fragment.
-  const bool separated = decision.min_gap > margin;
+  // surface gap of any pair); otherwise every sphere goes through the 3-D fragment. So do the
+  // merge policy's bodies: each particle's solid (sphere, owned necks) shares faces with others.
+  const bool separated = decision.min_gap > margin && decision.necks.empty();
+  const OwnedNecks necks(decision);
+  auto sphere_maker = [&domain](const Vec3& c, double r) { return add_sphere(domain, c, r); };
 
   add_domain_solid(domain);
   gmsh::vectorpair domain_faces;
@@ -249,8 +253,8 @@ PackGeometry build_pack_geometry(const Pack& pack, const GapDecision& decision, 
       for (int sy = -range[1]; sy <= range[1]; ++sy)
         for (int sz = -range[2]; sz <= range[2]; ++sz) {
           const Vec3 image = c + Vec3{sx * edges.x, sy * edges.y, sz * edges.z};
-          if (!reaches_domain(domain, image, r)) continue;
-          const int solid = add_sphere(domain, image, r);
+          if (!reaches_domain(domain, image, necks.reach(i))) continue;
+          const int solid = add_particle_solid(decision, necks, i, image, sphere_maker);
           const Piece image_piece{piece.material, piece.particle, image};
           if (separated) {
             cutting.push_back({gmsh::model::occ::getMaxTag(2), image_piece, r, {}, {}});

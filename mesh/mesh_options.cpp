@@ -35,8 +35,8 @@ void check_options(const MeshOptions& options) {
       !positive(options.elements_per_circle)) {
     throw ScenarioError("mesh default_gap_fraction, max_fraction_change and elements_per_circle must be > 0");
   }
-  if (options.gap_policy == GapPolicy::merge) {
-    throw ScenarioError("mesh gap_policy \"merge\" is not in this build (issue 6); use \"shrink\"");
+  if (!(std::isfinite(options.neck_fraction) && options.neck_fraction > 0 && options.neck_fraction <= 0.6)) {
+    throw ScenarioError("mesh neck_fraction must be in (0, 0.6], not " + std::to_string(options.neck_fraction));
   }
 }
 

@@ -32,6 +32,9 @@ struct MeshOptions {
   /// Largest relative change |phi' - phi| / phi of a material's volume fraction that the default
   /// min_gap allows (an explicit min_gap is applied as given, and its change reported).
   double max_fraction_change = 0.01;
+  /// Merge policy: neck radius as a fraction of the smaller radius of the joined pair, in
+  /// (0, 0.6] (gap_merge.hpp). The default budget may lower it (gap_policy.hpp).
+  double neck_fraction = 0.3;
   /// Elements per 2 pi of a particle's curvature (size = 2 pi r / n, bounded by element_size).
   double elements_per_circle = 16;
   /// Run the backend's optimiser (gmsh: Mesh.Optimize; CGAL: perturb and exude).

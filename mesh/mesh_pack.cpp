@@ -21,6 +21,10 @@ std::vector<double> exact_material_volumes(const Pack& pack, const GapDecision& 
     volumes[decision.material[i]] += v;
     particles += v;
   }
+  for (const auto& neck : decision.necks) {  // the merge policy's necks, in their owners' materials
+    volumes[decision.material[neck.owner]] += neck.volume;
+    particles += neck.volume;
+  }
   volumes[0] = pack.domain.volume() - particles;
   return volumes;
 }
@@ -40,6 +44,7 @@ MeshResult mesh_pack(const Pack& pack, const MeshOptions& options, Progress& pro
                                                        : detail::mesh_with_gmsh(meshed, result.gaps, options, progress);
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const Vec3 e = pack.domain.edge_lengths();
+    orient_contact_triangles(result.mesh);
     result.mesh.periodic_pairs = match_periodic_nodes(result.mesh, 1e-6 * std::max({e.x, e.y, e.z}));
     check_structure(result.mesh);
     result.quality = measure_quality(result.mesh);

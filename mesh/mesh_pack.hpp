@@ -43,8 +43,8 @@ struct MeshResult {
 ///   backend fails; Cancelled when @p progress asks
 MeshResult mesh_pack(const Pack& pack, const MeshOptions& options, Progress& progress);
 
-/// The exact volume of each material after the gap policy (spheres at their meshed radii, the
-/// binder the rest of the domain), world units cubed, indexed like decision.materials.
+/// The exact volume of each material after the gap policy (spheres at their meshed radii and,
+/// under merge, the necks in their owners' materials; the binder the rest of the domain), world units cubed, indexed like decision.materials.
 std::vector<double> exact_material_volumes(const Pack& pack, const GapDecision& decision);
 
 }  // namespace packforge::mesh

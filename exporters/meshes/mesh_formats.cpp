@@ -27,6 +27,12 @@ void write_mesh_report(const std::filesystem::path& path, const mesh::MeshResult
   put(out, "min_gap = {}\nparticles_shrunk = {}\nparticles_cut_off = {}\nparticles_dropped = {}\n", r.gaps.min_gap, r.gaps.shrunk,
       r.gaps.cut_off, r.gaps.dropped);
   put(out, "largest_relative_fraction_change = {}\n", r.gaps.largest_relative_change);
+  // The merge policy: pairs joined by necks, the bodies they make, refused pairs (shrunk).
+  put(out, "gap_policy = {}\n", r.gaps.policy == mesh::GapPolicy::merge ? "merge" : "shrink");
+  if (r.gaps.policy == mesh::GapPolicy::merge) {
+    put(out, "merged_pairs = {}\nmerged_bodies = {}\nlargest_body = {}\npairs_shrunk_instead = {}\nneck_fraction = {}\n",
+        r.gaps.necks.size(), r.gaps.bodies, r.gaps.largest_body, r.gaps.unmerged, r.gaps.neck_fraction);
+  }
   // Particles moved off grazing contact with periodic faces (volume unchanged); their meshed
   // centres are the ones in the mesh, not the pack's.
   put(out, "particles_nudged = {}\nlargest_nudge = {}\nparticles_near_tangency_left = {}\n", r.gaps.nudged,
@@ -36,6 +42,7 @@ void write_mesh_report(const std::filesystem::path& path, const mesh::MeshResult
     put(out, "material.{}.fraction_in_pack = {}\nmaterial.{}.fraction_resolved = {}\nmaterial.{}.fraction_meshed = {}\n"
         "material.{}.relative_change = {}\n",
         f.material, f.in_pack, f.material, f.resolved, f.material, f.meshed, f.material, f.relative_change);
+    if (r.gaps.policy == mesh::GapPolicy::merge) put(out, "material.{}.fraction_in_necks = {}\n", f.material, f.necks);
     if (k < r.exact_volumes.size()) {
       put(out, "material.{}.exact_volume = {}\nmaterial.{}.mesh_volume = {}\n", f.material, r.exact_volumes[k], f.material,
           r.mesh_volumes[k]);

@@ -6,7 +6,8 @@
 /// Tags in every format: cells carry the material (physical group / "material" = material index
 /// + 1, the binder is 1) and the particle (elementary entity / "particle" = particle index + 1,
 /// the binder is 0 in XDMF and VTU, N + 1 in .msh where entity tags must be positive); triangles
-/// carry the triangle tag of mesh::TetMesh (sides 1..7, interfaces kInterfaceTagBase + material).
+/// carry the triangle tag of mesh::TetMesh (sides 1..7, interfaces kInterfaceTagBase + material,
+/// particle/particle contacts of two materials mesh::contact_tag, e.g. 1102 "interface_AP_Al").
 #pragma once
 
 #include <filesystem>
@@ -44,11 +45,13 @@ void write_xdmf(const std::filesystem::path& path, const mesh::TetMesh& mesh);
 /// An OpenFOAM polyMesh in @p case_folder/constant/polyMesh: points (metres), faces, owner,
 /// neighbour, boundary (a patch per side; cyclic pairs with neighbourPatch on periodic axes,
 /// faces of the upper patch ordered to match the lower one), cellZones per material and the
-/// faceZone "interface" (flipMap true where the owner is binder). @throws IoError when writing fails
+/// faceZone "interface" (the internal faces between two materials: particle/binder and contacts
+/// of merged particles; flipMap true where the owner has the lower material index). @throws IoError when writing fails
 void write_openfoam(const std::filesystem::path& case_folder, const mesh::TetMesh& mesh);
 
 /// A text record of the mesh run: unit, min_gap, volume fractions before and after the gap
-/// policy per material, volumes, quality figures. @throws IoError when writing fails
+/// policy per material, volumes, quality figures; under the merge policy the necks, bodies and
+/// the pairs shrunk instead, and each material's fraction in necks. @throws IoError when writing fails
 void write_mesh_report(const std::filesystem::path& path, const mesh::MeshResult& result);
 
 /// Writes @p formats of @p result into @p folder as STEM.msh (msh41), STEM_v22.msh (msh22),

@@ -19,12 +19,16 @@ namespace {
 using mesh::TetMesh;
 
 // Elementary entity tags (positive, as .msh needs): particle i -> i + 1, binder -> N + 1;
-// surfaces: interface of particle i -> i + 1, side s -> N + s.
+// surfaces: interface of particle i with the binder -> i + 1, side s -> N + s, contact surfaces
+// (merge policy) of particle i with particles of other materials -> N + 8 + i (an entity has one
+// physical group, so a particle's binder interface and its contacts are two entities).
 int volume_entity(const TetMesh& m, std::size_t t) {
   return m.tet_particle[t] >= 0 ? m.tet_particle[t] + 1 : static_cast<int>(m.particle_count) + 1;
 }
 int surface_entity(const TetMesh& m, std::size_t f) {
-  return m.triangle_particle[f] >= 0 ? m.triangle_particle[f] + 1 : static_cast<int>(m.particle_count) + m.triangle_tag[f];
+  const int n = static_cast<int>(m.particle_count);
+  if (mesh::is_contact_tag(m.triangle_tag[f])) return n + 8 + m.triangle_particle[f];
+  return m.triangle_particle[f] >= 0 ? m.triangle_particle[f] + 1 : n + m.triangle_tag[f];
 }
 
 struct Entity {

@@ -179,9 +179,13 @@ void write_openfoam(const std::filesystem::path& case_folder, const mesh::TetMes
   std::vector<int> flip;
   for (std::size_t f : internal) {
     const auto& pf = faces[f];
-    if (m.tet_particle[pf.owner] == m.tet_particle[pf.neighbour]) continue;
+    // Between materials: particle/binder, and AP/Al contacts of merged particles; two particles
+    // of one material in one merged body have no interface. The zone's orientation is that of
+    // the triangles: out of the higher material index (the particle; Al against AP).
+    const std::int32_t owner = m.tet_material[pf.owner], neighbour = m.tet_material[pf.neighbour];
+    if (owner == neighbour) continue;
     zone.push_back(number[f]);
-    flip.push_back(m.tet_particle[pf.owner] < 0 ? 1 : 0);
+    flip.push_back(owner < neighbour ? 1 : 0);
   }
   fmt::format_to(out(face_zones), "{}1\n(\ninterface\n{{\n    type faceZone;\nfaceLabels      List<label> {}\n(\n",
                  header("regIOobject", "faceZones"), zone.size());

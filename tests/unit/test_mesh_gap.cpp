@@ -81,10 +81,14 @@ TEST(GapPolicy, BlendIsExactAtTheLimits) {
   EXPECT_LT(half.conductivity, 0.5 * 0.2 + 0.5 * 10);
 }
 
-TEST(GapPolicy, MergeIsNotAvailableYet) {
+TEST(GapPolicy, InvalidOptionsAreRefused) {
   const Pack pack = testing::empty_pack(Domain::periodic_box({1, 1, 1}));
-  EXPECT_THROW(apply_gap_policy(pack, {.element_size = 1.0, .gap_policy = GapPolicy::merge}), ScenarioError);
   EXPECT_THROW(apply_gap_policy(pack, {.element_size = 0.0}), ScenarioError);
+  for (double f : {0.0, -0.1, 0.7}) {
+    EXPECT_THROW(apply_gap_policy(pack, {.element_size = 1.0, .gap_policy = GapPolicy::merge, .neck_fraction = f}),
+                 ScenarioError);
+  }
+  EXPECT_NO_THROW(apply_gap_policy(pack, {.element_size = 1.0, .gap_policy = GapPolicy::merge}));
 }
 
 TEST(GapSizing, HoldsTwiceTheGapAtAGapAndGradesAway) {

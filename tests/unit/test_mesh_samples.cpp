@@ -4,6 +4,8 @@
 /// and checks here what can be checked without them.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -85,6 +87,47 @@ TEST_P(MeshSamples, EveryFormatIsWritten) {
 
 INSTANTIATE_TEST_SUITE_P(Domains, MeshSamples, ::testing::Values("periodic_box", "rigid_box", "cylinder_rigid", "cgal_rigid_box",
                                                                   "cgal_cylinder_rigid", "fine_rigid_box"));
+
+// Merged packs (gap policy "merge") in every format, for the same real-client checks: two
+// touching AP spheres, an Al sphere touching the second (an AP/Al contact interface), a lone AP
+// sphere, and in the periodic box an AP/Al pair touching across the face x = 0.
+class MergeSamples : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(MergeSamples, EveryFormatIsWritten) {
+  const std::string param = GetParam();
+  const bool cgal = param.find("cgal") != std::string::npos;
+  const bool periodic = param.find("periodic") != std::string::npos;
+  Pack pack = testing::empty_pack(periodic ? Domain::periodic_box({10, 10, 10}) : Domain::rigid_box({10, 10, 10}));
+  pack.add({3, 5, 5}, 1.5, 0);
+  pack.add({6, 5, 5}, 1.5, 0);
+  pack.add({6 + 2.5 * 0.5, 5 + 2.5 * std::sqrt(3.0) / 2, 5}, 1.0, 1);
+  pack.add({5, 5, 8.2}, 1.2, 0);
+  if (periodic) {
+    pack.add({9, 2.5, 2.5}, 1.5, 0);
+    pack.add({1.5, 2.5, 2.5}, 1.0, 1);  // 2.5 from the AP sphere through the face x = 10
+  }
+  NullProgress progress;
+  const MeshResult result = mesh_pack(
+      pack, {.backend = cgal ? MeshBackend::cgal : MeshBackend::gmsh, .element_size = 1.0, .gap_policy = GapPolicy::merge},
+      progress);
+  EXPECT_EQ(result.gaps.necks.size(), periodic ? 3u : 2u);
+  EXPECT_EQ(result.quality.inverted, 0u);
+  const auto tags = triangle_tags(result.mesh);
+  EXPECT_TRUE(std::find(tags.begin(), tags.end(), contact_tag(1, 2)) != tags.end());
+  const auto folder = sample_folder() / param;
+  std::filesystem::remove_all(folder);
+  const auto written = exporters::write_meshes(folder, "pack", result, {"msh41", "msh22", "vtu", "xdmf", "openfoam"});
+  for (const auto& p : written) EXPECT_TRUE(std::filesystem::exists(p)) << p;
+  write_expected(folder / "expected.txt", result.mesh);
+  std::ifstream report(folder / "pack_mesh_report.txt");
+  const std::string text((std::istreambuf_iterator<char>(report)), {});
+  EXPECT_NE(text.find("gap_policy = merge"), std::string::npos);
+  EXPECT_NE(text.find(fmt::format("merged_pairs = {}", periodic ? 3 : 2)), std::string::npos);
+  EXPECT_NE(text.find("material.AP.fraction_in_necks = "), std::string::npos);
+}
+
+INSTANTIATE_TEST_SUITE_P(Domains, MergeSamples,
+                         ::testing::Values("merge_periodic_box", "merge_rigid_box", "merge_cgal_rigid_box"));
 
 // The simple cubic array (spheres of volume fraction 0.2, conductivity 10, in unit cells of
 // conductivity 1) at element sizes h with the surface at the same size, into

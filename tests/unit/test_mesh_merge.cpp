@@ -1,0 +1,277 @@
+// SPDX-License-Identifier: MIT
+/// @file The merge gap policy: the choice of necks, their exact volumes against quadrature, the
+/// merged bodies, and meshes of touching particles with both backends (one body, volumes, tags,
+/// the AP/Al contact interface, a chain across a periodic face).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <set>
+
+#include "mesh/gap_policy.hpp"
+#include "mesh/mesh_pack.hpp"
+#include "packer/errors.hpp"
+#include "packer/pack_measures.hpp"
+#include "test_mesh_packs.hpp"
+
+namespace packforge::mesh {
+namespace {
+
+// Independent reference for a neck's volume: the midpoint rule over rho of 2 pi rho L(rho), L the
+// length of the axis-parallel chord at distance rho from the axis outside both spheres.
+double neck_volume_by_quadrature(double ri, double rj, double d, double a) {
+  const int steps = 200000;
+  double v = 0;
+  for (int k = 0; k < steps; ++k) {
+    const double rho = (k + 0.5) * a / steps;
+    const double length = d - std::sqrt(ri * ri - rho * rho) - std::sqrt(rj * rj - rho * rho);
+    v += 2 * std::numbers::pi * rho * std::max(length, 0.0) * (a / steps);
+  }
+  return v;
+}
+
+TEST(GapMerge, NeckVolumeMatchesQuadrature) {
+  for (const auto& [ri, rj, gap, a] : std::vector<std::array<double, 4>>{
+           {1.0, 1.0, 0.0, 0.3}, {1.0, 0.6, 1e-6, 0.18}, {2.0, 0.5, 0.05, 0.25}, {1.0, 1.0, 0.0, 0.6}}) {
+    const double d = ri + rj + gap;
+    EXPECT_NEAR(neck_volume(ri, rj, d, a), neck_volume_by_quadrature(ri, rj, d, a), 1e-9 * a * a * a) << ri << " " << rj;
+  }
+  // Small necks: pi a^2 g + pi a^4 / (4 r_red), to leading order.
+  EXPECT_NEAR(neck_volume(1, 1, 2, 0.05) / (std::numbers::pi * std::pow(0.05, 4) / 2), 1.0, 1e-2);
+}
+
+TEST(GapMerge, TouchingPairsAreJoinedIntoBodiesAndTheirVolumeIsReported) {
+  Pack pack = testing::empty_pack(Domain::periodic_box({12, 12, 12}));
+  pack.add({3, 6, 6}, 1.0, 0);
+  pack.add({5, 6, 6}, 1.0, 0);          // touches 0
+  pack.add({6.6 + 1e-6, 6, 6}, 0.6, 1); // Al, 1e-6 from 1
+  pack.add({9, 9, 9}, 1.0, 0);          // alone
+  const GapDecision d = apply_gap_policy(pack, {.element_size = 1.0, .min_gap = 0.1, .gap_policy = GapPolicy::merge});
+  EXPECT_EQ(d.policy, GapPolicy::merge);
+  ASSERT_EQ(d.necks.size(), 2u);
+  EXPECT_EQ(d.unmerged, 0u);
+  EXPECT_EQ(d.shrunk, 0u);
+  EXPECT_EQ(d.bodies, 1u);
+  EXPECT_EQ(d.largest_body, 3u);
+  EXPECT_EQ(d.body, (std::vector<std::int32_t>{0, 0, 0, -1}));
+  EXPECT_DOUBLE_EQ(d.neck_fraction, 0.3);  // an explicit min_gap: no budget bisection
+  // The larger particle owns each neck (the lower index on a tie).
+  EXPECT_EQ(d.necks[0].owner, 0u);
+  EXPECT_EQ(d.necks[0].other, 1u);
+  EXPECT_EQ(d.necks[1].owner, 1u);
+  EXPECT_EQ(d.necks[1].other, 2u);
+  EXPECT_NEAR(d.necks[1].radius, 0.3 * 0.6, 1e-15);
+  // Both necks belong to AP: its meshed fraction grows by their volume, Al's is unchanged.
+  const double v_ap = 3 * sphere_volume(1.0), volume = pack.domain.volume();
+  const double necks = neck_volume_by_quadrature(1, 1, 2, 0.3) + neck_volume_by_quadrature(1, 0.6, 1.6 + 1e-6, 0.18);
+  EXPECT_NEAR(d.fractions[1].necks * volume, necks, 1e-8);
+  EXPECT_NEAR(d.fractions[1].meshed * volume, v_ap + necks, 1e-8);
+  EXPECT_NEAR(d.fractions[1].relative_change, necks / v_ap, 1e-8);
+  EXPECT_DOUBLE_EQ(d.fractions[2].relative_change, 0.0);
+  EXPECT_NEAR(d.largest_relative_change, necks / v_ap, 1e-8);
+}
+
+TEST(GapMerge, ANeckThatWouldCutAThirdSphereIsRefusedAndThePairShrunk) {
+  // A small sphere touching both unit spheres next to their contact: the unit pair's neck
+  // (radius 0.3) would pass 0.458 from its centre, less than 0.1 + 0.3 + g.
+  Pack pack = testing::empty_pack(Domain::rigid_box({8, 8, 8}));
+  pack.add({3, 4, 4}, 1.0, 0);
+  pack.add({5, 4, 4}, 1.0, 0);
+  pack.add({4, 4 + std::sqrt(1.1 * 1.1 - 1.0) + 1e-9, 4}, 0.1, 1);
+  const double g = 0.1;
+  const GapDecision d = apply_gap_policy(pack, {.element_size = 1.0, .min_gap = g, .gap_policy = GapPolicy::merge});
+  EXPECT_EQ(d.unmerged, 1u);
+  ASSERT_EQ(d.necks.size(), 2u);
+  for (const auto& n : d.necks) EXPECT_EQ(n.other, 2u);  // the small sphere's two contacts keep necks
+  // The refused pair is shrunk apart to g_min, as under the shrink policy.
+  const double gap01 = norm(d.centres[1] - d.centres[0]) - d.radii[0] - d.radii[1];
+  EXPECT_GE(gap01, g - 1e-12);
+  EXPECT_EQ(d.shrunk, 2u);
+}
+
+TEST(GapMerge, TheDefaultBudgetThinsTheNecks) {
+  // A dense square lattice of touching unit spheres: every sphere has four necks, which at
+  // f = 0.3 add 4 / 2 * 3 f^4 / 8 = 0.61 % of its volume; a 0.2 % budget needs thinner necks.
+  Pack pack = testing::empty_pack(Domain::periodic_box({8, 8, 4}));
+  for (int x = 0; x < 4; ++x)
+    for (int y = 0; y < 4; ++y) pack.add({1.5 + 2 * x, 1.5 + 2 * y, 2.0}, 1.0, 0);
+  const GapDecision wide = apply_gap_policy(pack, {.element_size = 1.0, .gap_policy = GapPolicy::merge});
+  EXPECT_DOUBLE_EQ(wide.neck_fraction, 0.3);
+  EXPECT_EQ(wide.necks.size(), 32u);
+  EXPECT_EQ(wide.largest_body, 16u);  // the body spans the periodic box in x and y
+  EXPECT_NEAR(wide.largest_relative_change, 2 * neck_volume(1, 1, 2, 0.3) / sphere_volume(1), 1e-9);
+  const GapDecision thin =
+      apply_gap_policy(pack, {.element_size = 1.0, .gap_policy = GapPolicy::merge, .max_fraction_change = 0.002});
+  EXPECT_LT(thin.neck_fraction, 0.3);
+  EXPECT_GT(thin.neck_fraction, kSmallestNeckFraction);
+  EXPECT_LE(thin.largest_relative_change, 0.002 + 1e-9);
+  EXPECT_GT(thin.largest_relative_change, 0.0019);
+  const GapDecision floor =
+      apply_gap_policy(pack, {.element_size = 1.0, .gap_policy = GapPolicy::merge, .max_fraction_change = 1e-5});
+  EXPECT_DOUBLE_EQ(floor.neck_fraction, kSmallestNeckFraction);  // reported, not met
+  EXPECT_GT(floor.largest_relative_change, 1e-5);
+}
+
+// --- meshes -------------------------------------------------------------------------------------
+
+struct MeshCase {
+  std::string backend;
+  double gap;  // of the touching pair, in units of the smaller radius
+};
+
+class TouchingPair : public ::testing::TestWithParam<MeshCase> {};
+
+// Two AP spheres (unit radius) touching or 1e-6 apart in a rigid box, the neck at f = 0.5.
+TEST_P(TouchingPair, MeshesIntoOneBodyWithTheNeckVolume) {
+  const auto [backend, gap] = GetParam();
+  Pack pack = testing::empty_pack(Domain::rigid_box({6, 4, 4}));
+  pack.add({2, 2, 2}, 1.0, 0);
+  pack.add({4 + gap, 2, 2}, 1.0, 0);
+  NullProgress progress;
+  const MeshOptions options{.backend = parse_backend(backend), .element_size = 0.5, .min_gap = 0.2,
+                            .gap_policy = GapPolicy::merge, .neck_fraction = 0.5, .elements_per_circle = 24};
+  const MeshResult result = mesh_pack(pack, options, progress);
+  const TetMesh& mesh = result.mesh;
+  ASSERT_EQ(result.gaps.necks.size(), 1u);
+  EXPECT_EQ(result.gaps.shrunk, 0u);
+  EXPECT_EQ(result.quality.inverted, 0u);
+  RecordProperty("min_dihedral_deg", std::to_string(result.quality.min_dihedral_deg));
+  EXPECT_GT(result.quality.min_dihedral_deg, 4.0);
+
+  // The exact target: two spheres and the neck (quadrature), the binder the rest.
+  const double neck = neck_volume_by_quadrature(1, 1, 2 + gap, 0.5);
+  EXPECT_NEAR(result.exact_volumes[1], 2 * sphere_volume(1) + neck, 1e-6);
+  EXPECT_NEAR(result.mesh_volumes[0] + result.mesh_volumes[1], 96.0, 1e-6);
+  EXPECT_NEAR(result.mesh_volumes[1] / result.exact_volumes[1], 1.0, 0.03);
+
+  // Both particle ids, the neck in its owner (particle 0): the ratio of the two particles' mesh
+  // volumes is (V + neck) / V = 1.0245 with the sphere's polygonal error cancelling.
+  std::map<std::int32_t, double> particle_volume;
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t) particle_volume[mesh.tet_particle[t]] += tet_volume(mesh, t);
+  ASSERT_EQ(particle_volume.size(), 3u);
+  EXPECT_NEAR(particle_volume[0] / particle_volume[1], 1.0 + neck / sphere_volume(1), 0.006);
+
+  // One material: no contact interface, only the sides and the binder interface; and the two
+  // particles' tetrahedra do touch (one body, conformal across the cap).
+  EXPECT_EQ(triangle_tags(mesh), (std::vector<std::int32_t>{1, 2, 3, 4, 5, 6, kInterfaceTagBase + 1}));
+  std::map<std::array<std::uint32_t, 3>, std::set<std::int32_t>> faces;
+  static constexpr int local[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
+    for (const auto& l : local) {
+      std::array<std::uint32_t, 3> key{mesh.tets[t][l[0]], mesh.tets[t][l[1]], mesh.tets[t][l[2]]};
+      std::sort(key.begin(), key.end());
+      faces[key].insert(mesh.tet_particle[t]);
+    }
+  std::size_t shared = 0;
+  for (const auto& [key, particles] : faces) shared += particles == std::set<std::int32_t>{0, 1} ? 1 : 0;
+  EXPECT_GT(shared, 10u);
+  // The binder interface encloses the body: its area is the union's surface, two spheres less
+  // their caps inside the neck, plus the neck wall (polygonal, hence a little smaller).
+  const double cap = 2 * std::numbers::pi * (1 - std::sqrt(1 - 0.25));
+  const double wall = 2 * std::numbers::pi * 0.5 * (2 + gap - 2 * std::sqrt(1 - 0.25));
+  EXPECT_NEAR(tagged_area(mesh, kInterfaceTagBase + 1) / (2 * (4 * std::numbers::pi - cap) + wall), 1.0, 0.02);
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, TouchingPair,
+                         ::testing::Values(MeshCase{"gmsh", 0.0}, MeshCase{"gmsh", 1e-6}, MeshCase{"cgal", 0.0},
+                                           MeshCase{"cgal", 1e-6}),
+                         [](const auto& p) { return p.param.backend + (p.param.gap == 0 ? "_touching" : "_gap_1e_6"); });
+
+class ApAlContact : public ::testing::TestWithParam<std::string> {};
+
+// An AP sphere (r 1) touching an Al sphere (r 0.6): the neck is AP's, and the Al sphere's cap
+// inside it is the AP/Al interface, its area 2 pi r (r - sqrt(r^2 - a^2)) for a = 0.5 * 0.6.
+TEST_P(ApAlContact, HasTheContactInterfaceOfTheNeck) {
+  Pack pack = testing::empty_pack(Domain::rigid_box({6, 4, 4}));
+  pack.add({2.2, 2, 2}, 1.0, 0);
+  pack.add({3.8, 2, 2}, 0.6, 1);
+  NullProgress progress;
+  const MeshOptions options{.backend = parse_backend(GetParam()), .element_size = 0.5, .min_gap = 0.2,
+                            .gap_policy = GapPolicy::merge, .neck_fraction = 0.5, .elements_per_circle = 24};
+  const MeshResult result = mesh_pack(pack, options, progress);
+  const TetMesh& mesh = result.mesh;
+  ASSERT_EQ(result.gaps.necks.size(), 1u);
+  EXPECT_EQ(result.quality.inverted, 0u);
+  const std::int32_t contact = contact_tag(1, 2);
+  EXPECT_EQ(contact, 1102);
+  EXPECT_EQ(triangle_tag_name(mesh, contact), "interface_AP_Al");
+  const auto tags = triangle_tags(mesh);
+  ASSERT_TRUE(std::find(tags.begin(), tags.end(), contact) != tags.end());
+  const double a = 0.3, r = 0.6;
+  const double cap = 2 * std::numbers::pi * r * (r - std::sqrt(r * r - a * a));
+  EXPECT_NEAR(tagged_area(mesh, contact) / cap, 1.0, 0.05);  // (7 % above the cross-section pi a^2)
+  // Named by the Al particle (higher material index), normals out of it, on its sphere; the
+  // faces between the two particles' tetrahedra are exactly the contact triangles.
+  std::size_t count = 0;
+  for (std::size_t f = 0; f < mesh.triangles.size(); ++f) {
+    if (mesh.triangle_tag[f] != contact) continue;
+    ++count;
+    EXPECT_EQ(mesh.triangle_particle[f], 1);
+    const auto& v = mesh.triangles[f];
+    const Vec3 p0 = mesh.nodes[v[0]], u = mesh.nodes[v[1]] - p0, w = mesh.nodes[v[2]] - p0;
+    const Vec3 n{u.y * w.z - u.z * w.y, u.z * w.x - u.x * w.z, u.x * w.y - u.y * w.x};
+    EXPECT_GT(dot(n, p0 - Vec3{3.8, 2, 2}), 0.0);
+    for (auto k : v) EXPECT_NEAR(norm(mesh.nodes[k] - Vec3{3.8, 2, 2}), r, 1e-3);
+  }
+  std::size_t between = 0;
+  std::map<std::array<std::uint32_t, 3>, std::set<std::int32_t>> faces;
+  static constexpr int local[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
+    for (const auto& l : local) {
+      std::array<std::uint32_t, 3> key{mesh.tets[t][l[0]], mesh.tets[t][l[1]], mesh.tets[t][l[2]]};
+      std::sort(key.begin(), key.end());
+      faces[key].insert(mesh.tet_particle[t]);
+    }
+  for (const auto& [key, particles] : faces) between += particles == std::set<std::int32_t>{0, 1} ? 1 : 0;
+  EXPECT_EQ(between, count);
+  // AP holds the neck: its exact volume is the sphere and the neck.
+  EXPECT_NEAR(result.exact_volumes[1], sphere_volume(1) + neck_volume_by_quadrature(1, r, 1.6, a), 1e-6);
+  EXPECT_NEAR(result.exact_volumes[2], sphere_volume(r), 1e-12);
+}
+
+INSTANTIATE_TEST_SUITE_P(Backends, ApAlContact, ::testing::Values("gmsh", "cgal"));
+
+// A chain of three touching spheres whose second contact lies on the periodic face x = 0: the
+// neck crosses the face at 60 degrees and is built, like the spheres, from periodic images.
+TEST(GmshMerge, ChainAcrossAPeriodicFaceGivesAPeriodicMesh) {
+  const Domain domain = Domain::periodic_box({8, 6, 5});
+  Pack pack = testing::empty_pack(domain);
+  pack.add({5.5, 2.5, 2.5}, 1.0, 0);
+  pack.add({7.5, 2.5, 2.5}, 1.0, 0);
+  pack.add({0.5, 2.5 + std::sqrt(3.0), 2.5}, 1.0, 1);  // 7.5 + 2 (cos 60, sin 60) wrapped
+  NullProgress progress;
+  const MeshResult result =
+      mesh_pack(pack, {.element_size = 0.5, .min_gap = 0.05, .gap_policy = GapPolicy::merge}, progress);
+  const TetMesh& mesh = result.mesh;
+  EXPECT_EQ(result.gaps.necks.size(), 2u);
+  EXPECT_EQ(result.gaps.bodies, 1u);
+  EXPECT_EQ(result.gaps.nudged, 0u);
+  EXPECT_EQ(result.quality.inverted, 0u);
+  RecordProperty("min_dihedral_deg", std::to_string(result.quality.min_dihedral_deg));
+  std::set<std::int32_t> particles(mesh.tet_particle.begin(), mesh.tet_particle.end());
+  EXPECT_EQ(particles, (std::set<std::int32_t>{-1, 0, 1, 2}));
+  double total = 0;
+  for (double v : result.mesh_volumes) total += v;
+  EXPECT_NEAR(total, domain.volume(), 1e-6 * domain.volume());
+  for (std::size_t k = 1; k < 3; ++k) EXPECT_NEAR(result.mesh_volumes[k] / result.exact_volumes[k], 1.0, 0.07) << k;
+  // The AP/Al contact across the face is there, and the periodic nodes match one to one.
+  const auto tags = triangle_tags(mesh);
+  EXPECT_TRUE(std::find(tags.begin(), tags.end(), contact_tag(1, 2)) != tags.end());
+  for (int a = 0; a < 3; ++a) {
+    std::size_t on_upper = 0, pairs = 0;
+    for (const auto& p : mesh.nodes) on_upper += std::abs(p[a] - domain.upper()[a]) < 1e-9 ? 1 : 0;
+    for (const auto& p : mesh.periodic_pairs) pairs += p.axis == a ? 1 : 0;
+    EXPECT_EQ(pairs, on_upper) << a;
+    EXPECT_GT(pairs, 10u);
+  }
+  for (const auto& p : mesh.periodic_pairs) {
+    Vec3 shift{};
+    shift[p.axis] = domain.edge_lengths()[p.axis];
+    EXPECT_LT(norm(mesh.nodes[p.slave] - mesh.nodes[p.master] - shift), 1e-6);
+  }
+}
+
+}  // namespace
+}  // namespace packforge::mesh
