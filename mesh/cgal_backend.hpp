@@ -12,8 +12,9 @@
 namespace packforge::mesh::detail {
 
 /// Meshes @p pack at the radii of @p decision with CGAL Mesh_3: a labeled implicit domain
-/// (0 outside, 1 binder, 2 + i inside particle i) with the domain's edges (box edges, cylinder end
-/// circles) as polyline features that meet at bit-identical corners; perturb and exude when
+/// (0 outside, 1 binder, 2 + i inside particle i or a neck it owns under the merge policy) with
+/// the domain's edges (box edges, cylinder end circles) and the necks' circles on their spheres as
+/// polyline features, box edges meeting at bit-identical corners; perturb and exude when
 /// options.optimize. Surface size follows the curvature rule through facet_distance.
 /// Known limitation: two calls in one process can give slightly different meshes (seen: 15 203
 /// and 15 210 tetrahedra) even with CGAL's default generator reseeded; Mesh_3 seems to order some
