@@ -148,8 +148,10 @@ int main(int argc, char** argv) {
   mesh->add_option("--backend", mesh_section.backend, "gmsh (every domain) or cgal (rigid boxes and cylinders)")
       ->check(CLI::IsMember({"gmsh", "cgal"}));
   double min_gap = -1, mesh_cutoff = -1;
-  mesh->add_option("--min-gap", min_gap, "smallest gap after shrinking particles (default: within 1 % volume)")
+  mesh->add_option("--min-gap", min_gap, "smallest gap after shrinking particles, or below which they merge (default: within 1 % volume)")
       ->check(CLI::PositiveNumber);
+  mesh->add_option("--gap-policy", mesh_section.gap_policy, "shrink particles apart, or merge near contacts with necks")
+      ->check(CLI::IsMember({"shrink", "merge"}));
   mesh->add_option("--cutoff", mesh_cutoff, "do not mesh particles finer than this")->check(CLI::PositiveNumber);
   mesh->add_option("--formats", mesh_section.formats, "openfoam,xdmf,msh41,msh22,vtu")
       ->delimiter(',')->check(CLI::IsMember({"openfoam", "xdmf", "msh41", "msh22", "vtu"}));

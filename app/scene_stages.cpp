@@ -53,7 +53,6 @@ MeshSection read_mesh(TableReader t) {
   m.element_size = t.positive("element_size", t.required_number("element_size"));
   if (auto g = t.number("min_gap")) m.min_gap = t.positive("min_gap", *g);
   m.gap_policy = t.choice("gap_policy", {"shrink", "merge"}).value_or(m.gap_policy);
-  if (m.gap_policy == "merge") t.fail("gap_policy", "\"merge\" is not in this build yet (issue 6); use \"shrink\"");
   if (auto c = t.number("cutoff_diameter")) m.cutoff_diameter = t.positive("cutoff_diameter", *c);
   if (auto f = t.texts("formats", {"openfoam", "xdmf", "msh41", "msh22", "vtu"})) {
     if (f->empty()) t.fail("formats", "needs at least one format");
