@@ -21,9 +21,13 @@ add_subdirectory(stats)
 target_sources(packforge_packer PRIVATE
   cell_tree.cpp
   event_queue.cpp
+  ls_candidate_batch.cpp
   ls_checkpoint.cpp
   ls_collision_rule.cpp
   ls_engine.cpp
   ls_initial_state.cpp
   ls_pack.cpp
 )
+# The vector kernels of the candidate test must round as the scalar code does: no fused
+# multiply-adds (see ls_candidate_batch.cpp).
+set_source_files_properties(ls_candidate_batch.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -49,7 +49,8 @@ CellTree::CellTree(const Layout& layout)
   const Level& last = levels_.back();
   const std::size_t total =
       last.first + static_cast<std::size_t>(last.cells[0]) * last.cells[1] * static_cast<std::size_t>(last.cells[2]);
-  cells_.assign(total, Cell{});
+  head_.assign(total, none);
+  counts_.assign(total, Counts{});
   next_.assign(layout.particles, none);
   prev_.assign(layout.particles, none);
   flat_.assign(layout.particles, kNotInTree);
@@ -79,13 +80,13 @@ void CellTree::insert(std::uint32_t id, const CellAddress& c) {
   flat_[id] = f;
   address_[id] = c;
   prev_[id] = none;
-  next_[id] = cells_[f].head;
-  if (cells_[f].head != none) prev_[cells_[f].head] = static_cast<std::int32_t>(id);
-  cells_[f].head = static_cast<std::int32_t>(id);
-  ++cells_[f].own;
+  next_[id] = head_[f];
+  if (head_[f] != none) prev_[head_[f]] = static_cast<std::int32_t>(id);
+  head_[f] = static_cast<std::int32_t>(id);
+  ++counts_[f].own;
   CellAddress up = c;
   for (;;) {
-    ++cells_[flat(up)].subtree;
+    ++counts_[flat(up)].subtree;
     if (up.level == 0) break;
     --up.level;
     for (int a = 0; a < 3; ++a) up.index[a] >>= 1;
@@ -98,13 +99,13 @@ void CellTree::remove(std::uint32_t id) {
   if (prev_[id] != none) {
     next_[prev_[id]] = next_[id];
   } else {
-    cells_[f].head = next_[id];
+    head_[f] = next_[id];
   }
   if (next_[id] != none) prev_[next_[id]] = prev_[id];
-  --cells_[f].own;
+  --counts_[f].own;
   CellAddress up = address_[id];
   for (;;) {
-    --cells_[flat(up)].subtree;
+    --counts_[flat(up)].subtree;
     if (up.level == 0) break;
     --up.level;
     for (int a = 0; a < 3; ++a) up.index[a] >>= 1;
@@ -113,7 +114,7 @@ void CellTree::remove(std::uint32_t id) {
 }
 
 std::size_t CellTree::memory_bytes() const {
-  return cells_.capacity() * sizeof(Cell) +
+  return head_.capacity() * sizeof(std::int32_t) + counts_.capacity() * sizeof(Counts) +
          (next_.capacity() + prev_.capacity()) * sizeof(std::int32_t) + flat_.capacity() * sizeof(std::size_t) +
          address_.capacity() * sizeof(CellAddress) + levels_.capacity() * sizeof(Level);
 }

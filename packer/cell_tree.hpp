@@ -106,17 +106,17 @@ class CellTree {
            c.index[0];
   }
   /// First particle in a cell's own list, or none.
-  std::int32_t head(std::size_t flat_index) const { return cells_[flat_index].head; }
+  std::int32_t head(std::size_t flat_index) const { return head_[flat_index]; }
   /// Next particle in the same cell, or none.
   std::int32_t next(std::uint32_t id) const { return next_[id]; }
   /// Particles in a cell and all its descendants.
-  std::uint32_t subtree_count(std::size_t flat_index) const { return cells_[flat_index].subtree; }
-  /// Where a cell's entry lies in memory (for prefetching).
-  const void* cell_pointer(std::size_t flat_index) const { return &cells_[flat_index]; }
+  std::uint32_t subtree_count(std::size_t flat_index) const { return counts_[flat_index].subtree; }
+  /// Where a cell's list head lies in memory (for prefetching).
+  const void* cell_pointer(std::size_t flat_index) const { return &head_[flat_index]; }
   /// Particles in a cell's own list.
-  std::uint32_t own_count(std::size_t flat_index) const { return cells_[flat_index].own; }
+  std::uint32_t own_count(std::size_t flat_index) const { return counts_[flat_index].own; }
   /// Total number of cells over all levels.
-  std::size_t cell_count() const { return cells_.size(); }
+  std::size_t cell_count() const { return head_.size(); }
   /// Bytes held by the tree's arrays.
   std::size_t memory_bytes() const;
 
@@ -132,13 +132,15 @@ class CellTree {
   std::vector<Level> levels_;
   Vec3 lower_, edges_;
   std::array<bool, 3> periodic_{};
-  // What a search reads of a cell, together: one cache line serves a row of neighbour cells.
-  struct Cell {
-    std::int32_t head = none;   // first particle of the cell's own list
+  // The list heads apart from the counts: a search of a one-level tree reads only the heads, 4
+  // bytes a cell, so that a row of three neighbour cells mostly lies in one cache line and the
+  // heads of 10^5 cells (400 kB) stay in a core's L2 cache.
+  std::vector<std::int32_t> head_;  // first particle of each cell's own list, or none
+  struct Counts {
     std::uint32_t own = 0;      // particles in the own list
     std::uint32_t subtree = 0;  // particles in the cell and its descendants
   };
-  std::vector<Cell> cells_;
+  std::vector<Counts> counts_;
   std::vector<std::int32_t> next_, prev_;
   std::vector<std::size_t> flat_;
   std::vector<CellAddress> address_;

@@ -52,6 +52,9 @@ struct LsEngine::Swept {
   double radius_now = 0, rate = 0, speed = 0, scale = 0;
   Vec3 sphere_centre;
   double sphere_radius = kNever;
+  std::uint32_t self = 0;  // i
+  PairQuery query;         // i at now, for the batch kernel
+  CandidateBatch batch;    // candidates met and not yet tested, in search order
   void bound() {
     if (time == kNever) {
       sphere_radius = kNever;
@@ -267,21 +270,38 @@ double LsEngine::outgrow_event(std::uint32_t i) const {
   return std::max(fit / (2 * rate_[i]) - growth_scale(), 0.0);
 }
 
-// Inlined into the cell loops: it is the innermost step of every prediction.
-[[gnu::always_inline]] inline void LsEngine::test_pair(std::uint32_t i, std::uint32_t j, const Vec3& shift,
-                                                      Swept& best) const {
-  if (j == i) return;
-  const Body& b = body_[j];
-  const Vec3 d = b.x + b.v * (now_ - b.t) + shift - best.centre;
-  const Vec3 v = b.v - best.velocity;
-  const double rates = best.rate + b.a;
-  const double t = pair_contact_time_before(d, v, rates * best.scale, rates, best.time);
-  if (t < best.time) {
-    best.time = t;
+// Inlined into the cell loops: it is the innermost step of every prediction. The candidate goes
+// into the batch unconditionally and is counted unless it is i itself, so that the common case
+// takes no branch.
+[[gnu::always_inline]] inline void LsEngine::add_candidate(std::uint32_t j, const Vec3& shift, Swept& best) const {
+  CandidateBatch& b = best.batch;
+  if (b.count == CandidateBatch::capacity) test_batch(best);
+  b.id[b.count] = j;
+  b.shift_x[b.count] = shift.x;
+  b.shift_y[b.count] = shift.y;
+  b.shift_z[b.count] = shift.z;
+  b.count += j != best.self;
+}
+
+void LsEngine::test_batch(Swept& best) const {
+  CandidateBatch& b = best.batch;
+  if (b.count == 0) return;
+  double times[CandidateBatch::capacity + CandidateBatch::lanes - 1];
+  contact_times(body_.data(), best.self, b, best.query, times);
+  // In search order, strictly earlier only: the first of equal times wins, as one at a time.
+  bool improved = false;
+  for (int k = 0; k < b.count; ++k) {
+    if (times[k] < best.time) {
+      best.time = times[k];
+      best.partner = b.id[k];
+      improved = true;
+    }
+  }
+  b.count = 0;
+  if (improved) {
     best.kind = EventKind::pair;
-    best.partner = j;
     best.bound();
-    __builtin_prefetch(&prediction_[j]);  // its course is recorded with the prediction
+    __builtin_prefetch(&prediction_[best.partner]);  // its course is recorded with the prediction
   }
 }
 
@@ -292,6 +312,9 @@ void LsEngine::scan_cell(std::uint32_t i, const CellAddress& c, const Vec3& shif
   if (total == 0) return;
   const std::uint32_t own = tree_.own_count(f);
   if (own == 0 && !descend) return;
+  // A full register's worth of candidates is tested before the next cell's bound, so that the
+  // bound has shrunk with the best event found so far.
+  if (best.batch.count >= CandidateBatch::lanes) test_batch(best);
   // Particles in this subtree have centres in the cell and radii <= fit/2 of this level.
   const double reach = best.sphere_radius + 0.5 * tree_.level(c.level).fit;
   if (reach != kNever &&
@@ -300,7 +323,7 @@ void LsEngine::scan_cell(std::uint32_t i, const CellAddress& c, const Vec3& shif
     return;
   }
   for (std::int32_t j = tree_.head(f); j != CellTree::none; j = tree_.next(static_cast<std::uint32_t>(j))) {
-    test_pair(i, static_cast<std::uint32_t>(j), shift, best);
+    add_candidate(static_cast<std::uint32_t>(j), shift, best);
   }
   if (!descend || total == own || c.level + 1 >= tree_.levels()) return;
   CellAddress child;
@@ -314,14 +337,12 @@ void LsEngine::scan_cell(std::uint32_t i, const CellAddress& c, const Vec3& shif
 void LsEngine::scan_neighbourhood(std::uint32_t i, const CellAddress& c, bool descend, Swept& best) const {
   // The 27 cells around c (fewer next to rigid walls; a cell seen through several periodic images
   // once per image), as CellTree::for_each_neighbour_cell enumerates them, with the per-axis parts
-  // of their flat indices and of their distances to the swept sphere computed once: this loop
-  // runs for every prediction.
+  // of their flat indices computed once: this loop runs for every prediction.
   const CellTree::Level& lv = tree_.level(c.level);
-  const Vec3& lower = tree_.lower();
   const Vec3& edges = tree_.edges();
   const auto& periodic = tree_.periodic();
   std::size_t part[3][3];
-  double lo[3][3], shift[3][3];
+  double shift[3][3];
   int count[3];
   for (int a = 0; a < 3; ++a) {
     count[a] = 0;
@@ -338,76 +359,70 @@ void LsEngine::scan_neighbourhood(std::uint32_t i, const CellAddress& c, bool de
       }
       part[a][count[a]] = static_cast<std::size_t>(k) * stride;
       shift[a][count[a]] = image;
-      lo[a][count[a]] = lower[a] + k * lv.cell_size[a] + image;
       ++count[a];
     }
   }
-  // Start the loads of the first particle of every neighbour cell before testing any: the cells'
-  // heads are independent loads, and prefetching the states they name lets those cache misses
-  // overlap instead of following one another through the branchy candidate loop (at N >= 1e4
-  // the load of each candidate's state was the largest single cost of the search).
-  std::int32_t first[27];
+  // One flat list of the cells (flat index, image shift, list head), so that the candidate loop
+  // below is a single loop. Reading the heads first starts the loads of the first particle of
+  // every neighbour cell before any is tested: the heads are independent loads, and prefetching
+  // the states they name lets those cache misses overlap instead of following one another
+  // through the candidate loop (at N >= 1e4 the load of each candidate's state was the largest
+  // single cost of the search).
+  std::size_t flat[27];
+  Vec3 image[27];
+  std::int32_t head[27];
   int cells = 0;
   for (int z = 0; z < count[2]; ++z) {
     for (int y = 0; y < count[1]; ++y) {
       for (int x = 0; x < count[0]; ++x) {
-        const std::int32_t h = tree_.head(lv.first + part[2][z] + part[1][y] + part[0][x]);
-        const std::uint32_t j = h < 0 ? i : static_cast<std::uint32_t>(h);
-        __builtin_prefetch(&body_[j]);
-        first[cells++] = static_cast<std::int32_t>(j);
+        const std::size_t f = lv.first + part[2][z] + part[1][y] + part[0][x];
+        const std::int32_t h = tree_.head(f);
+        __builtin_prefetch(&body_[h < 0 ? i : static_cast<std::uint32_t>(h)]);
+        flat[cells] = f;
+        image[cells] = Vec3{shift[0][x], shift[1][y], shift[2][z]};
+        head[cells] = h;
+        ++cells;
       }
     }
   }
   // And the second of each list (a cell of the particles' own size holds one or two).
   for (int k = 0; k < cells; ++k) {
-    const std::int32_t h = tree_.next(static_cast<std::uint32_t>(first[k]));
+    if (head[k] < 0) continue;
+    const std::int32_t h = tree_.next(static_cast<std::uint32_t>(head[k]));
     __builtin_prefetch(&body_[h < 0 ? i : static_cast<std::uint32_t>(h)]);
   }
-  // Squared distance from the swept sphere's centre to each slab, per axis; refreshed whenever
-  // the best event, and with it the sphere, changes.
-  double gap2[3][3];
-  double sphere_time = -1;
-  const double half_fit = 0.5 * lv.fit;
-  for (int z = 0; z < count[2]; ++z) {
-    for (int y = 0; y < count[1]; ++y) {
-      for (int x = 0; x < count[0]; ++x) {
-        const std::size_t f = lv.first + part[2][z] + part[1][y] + part[0][x];
-        const std::uint32_t total = tree_.subtree_count(f);
-        if (total == 0) continue;
-        const std::uint32_t own = tree_.own_count(f);
-        if (own == 0 && !descend) continue;
-        if (best.sphere_radius != kNever) {
-          if (sphere_time != best.time) {
-            sphere_time = best.time;
-            for (int a = 0; a < 3; ++a) {
-              for (int k = 0; k < count[a]; ++k) {
-                const double below = lo[a][k] - best.sphere_centre[a];
-                const double above = best.sphere_centre[a] - (lo[a][k] + lv.cell_size[a]);
-                const double g = std::max({below, above, 0.0});
-                gap2[a][k] = g * g;
-              }
-            }
-          }
-          // Particles here have centres in the cell and radii <= fit/2 of this level.
-          const double reach = best.sphere_radius + half_fit;
-          if (gap2[0][x] + gap2[1][y] + gap2[2][z] > reach * reach) continue;
-        }
-        const Vec3 image{shift[0][x], shift[1][y], shift[2][z]};
-        for (std::int32_t j = tree_.head(f); j != CellTree::none; j = tree_.next(static_cast<std::uint32_t>(j))) {
-          test_pair(i, static_cast<std::uint32_t>(j), image, best);
-        }
-        if (!descend || total == own || c.level + 1 >= tree_.levels()) continue;
-        CellAddress cell;
-        cell.level = c.level;
-        cell.index = {static_cast<int>(part[0][x]), static_cast<int>(part[1][y] / lv.cells[0]),
-                      static_cast<int>(part[2][z] / (static_cast<std::size_t>(lv.cells[0]) * lv.cells[1]))};
-        CellAddress child;
-        child.level = c.level + 1;
-        for (int k = 0; k < 8; ++k) {
-          for (int a = 0; a < 3; ++a) child.index[a] = 2 * cell.index[a] + ((k >> a) & 1);
-          scan_cell(i, child, image, true, best);
-        }
+  // Every particle of the 27 own lists is a candidate: with four candidates to a vector test, a
+  // candidate costs less than ruling its cell out by the swept sphere (which is left to the
+  // subtrees, where it rules out many particles at once).
+  for (int k = 0; k < cells; ++k) {
+    for (std::int32_t j = head[k]; j != CellTree::none; j = tree_.next(static_cast<std::uint32_t>(j))) {
+      add_candidate(static_cast<std::uint32_t>(j), image[k], best);
+    }
+  }
+  if (!descend || c.level + 1 >= tree_.levels()) return;
+  for (int k = 0; k < cells; ++k) {
+    if (tree_.subtree_count(flat[k]) == tree_.own_count(flat[k])) continue;
+    // The cell's address from its flat index on this level.
+    const std::size_t local = flat[k] - lv.first;
+    const auto nx = static_cast<std::size_t>(lv.cells[0]), ny = static_cast<std::size_t>(lv.cells[1]);
+    CellAddress child;
+    child.level = c.level + 1;
+    const int cell_index[3] = {static_cast<int>(local % nx), static_cast<int>(local / nx % ny),
+                               static_cast<int>(local / (nx * ny))};
+    // The subtree is ruled out as a whole when the swept sphere cannot reach its box (its
+    // particles have centres in the box and radii <= fit/2 of this level).
+    if (best.batch.count >= CandidateBatch::lanes) test_batch(best);
+    const double reach = best.sphere_radius + 0.5 * lv.fit;
+    if (reach != kNever) {
+      const CellAddress cell{c.level, {cell_index[0], cell_index[1], cell_index[2]}};
+      if (squared_distance_to_box(best.sphere_centre, tree_.cell_lower(cell) + image[k],
+                                  tree_.cell_upper(cell) + image[k]) > reach * reach) {
+        continue;
       }
+    }
+    for (int octant = 0; octant < 8; ++octant) {
+      for (int a = 0; a < 3; ++a) child.index[a] = 2 * cell_index[a] + ((octant >> a) & 1);
+      scan_cell(i, child, image[k], true, best);
     }
   }
 }
@@ -420,6 +435,8 @@ void LsEngine::predict(std::uint32_t i) {
   best.rate = rate_[i];
   best.scale = growth_scale();
   best.speed = norm(body_[i].v);
+  best.self = i;
+  best.query = PairQuery{best.centre, best.velocity, best.rate, best.scale, now_};
   // Own events first: they bound the search. A particle cannot collide after it leaves its cell
   // without predicting afresh there, and the search relies on that twice: subtrees are ruled
   // out by the cells' boxes, and a candidate j is only trusted to stay in its cell until j's own
@@ -450,6 +467,7 @@ void LsEngine::predict(std::uint32_t i) {
   }
   // Same size and smaller: the 27 neighbours on i's level and their subtrees.
   scan_neighbourhood(i, home, true, best);
+  test_batch(best);
   Prediction& p = prediction_[i];
   p.kind = best.kind;
   p.aux = best.aux;

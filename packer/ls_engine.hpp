@@ -15,6 +15,7 @@
 #include "packer/cell_tree.hpp"
 #include "packer/domain.hpp"
 #include "packer/event_queue.hpp"
+#include "packer/ls_candidate_batch.hpp"
 #include "packer/vec3.hpp"
 
 namespace packforge {
@@ -131,7 +132,11 @@ class LsEngine {
   /// Scans the 27 neighbours of @p c on its level (their own lists; with @p descend their
   /// subtrees too) for i's next collision.
   void scan_neighbourhood(std::uint32_t i, const CellAddress& c, bool descend, Swept& best) const;
-  void test_pair(std::uint32_t i, std::uint32_t j, const Vec3& shift, Swept& best) const;
+  /// Adds candidate @p j (seen through image @p shift) to the search's batch, testing the batch
+  /// first when it is full.
+  void add_candidate(std::uint32_t j, const Vec3& shift, Swept& best) const;
+  /// Tests the batch's candidates and makes the earliest contact before the best event the best.
+  void test_batch(Swept& best) const;
   double wall_events(std::uint32_t i, const Vec3& position, std::uint8_t& aux) const;
   double transfer_event(std::uint32_t i, std::uint8_t& aux) const;
   double outgrow_event(std::uint32_t i) const;
@@ -153,14 +158,8 @@ class LsEngine {
   double rate_max_ = 0, rate_min_ = 0;
 
   double origin_ = 0, now_ = 0;
-  // The lazy state of one particle, in one cache line: position x at its own time t, velocity v,
-  // growth rate a (the search reads all four of every candidate).
-  struct alignas(64) Body {
-    Vec3 x;
-    double t;
-    Vec3 v;
-    double a;
-  };
+  // The lazy state of one particle, in one cache line (see LsBody).
+  using Body = LsBody;
   std::vector<double> rate_;
   std::vector<Body> body_;
   std::vector<std::uint32_t> external_;  // internal index -> caller's id

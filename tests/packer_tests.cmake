@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 # Tests of the Lubachevsky-Stillinger packer (issue 3); included from tests/CMakeLists.txt.
 packforge_test(test_ls_units
-  SOURCES unit/test_ls_event_queue.cpp unit/test_ls_collision_time.cpp
+  SOURCES unit/test_ls_event_queue.cpp unit/test_ls_collision_time.cpp unit/test_ls_candidate_batch.cpp
   LIBS packforge::packer)
 packforge_test(test_ls_oracle
   SOURCES unit/test_ls_oracle.cpp
