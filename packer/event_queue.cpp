@@ -76,10 +76,18 @@ void EventQueue::sift_down(std::uint32_t k) {
     for (std::uint32_t g = 0; g < kArity; ++g) {
       if (grand + kArity * g < n) __builtin_prefetch(&node(grand + kArity * g));
     }
-    const std::uint32_t last = std::min(first + kArity, n);
     std::uint32_t child = first;
-    for (std::uint32_t c = first + 1; c < last; ++c) {
-      if (before(node(c), node(child))) child = c;
+    if (first + kArity <= n) {
+      // A full group (all but one per heap): a tournament of two pairs, the comparisons as
+      // data (conditional moves), since which child is smallest is a coin toss for the branch
+      // predictor. The order is total (ids are unique), so the choice is that of a linear scan.
+      const std::uint32_t left = first + static_cast<std::uint32_t>(before_flag(node(first + 1), node(first)));
+      const std::uint32_t right = first + 2 + static_cast<std::uint32_t>(before_flag(node(first + 3), node(first + 2)));
+      child = before_flag(node(right), node(left)) ? right : left;
+    } else {
+      for (std::uint32_t c = first + 1; c < n; ++c) {
+        if (before(node(c), node(child))) child = c;
+      }
     }
     if (!before(node(child), moving)) break;
     node(k) = node(child);

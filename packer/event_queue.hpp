@@ -82,6 +82,10 @@ class EventQueue {
   static bool before(const Entry& a, const Entry& b) {
     return a.time < b.time || (a.time == b.time && a.id < b.id);
   }
+  /// before() without short-circuit, for the compiler to evaluate as flags instead of branches.
+  static bool before_flag(const Entry& a, const Entry& b) {
+    return (a.time < b.time) | ((a.time == b.time) & (a.id < b.id));
+  }
   void sift_up(std::uint32_t k);
   void sift_down(std::uint32_t k);
 
