@@ -15,6 +15,7 @@ target_sources(packforge_mesh PRIVATE
   periodic_pairs.cpp
   gap_sizing.cpp
   sphere_surface_flips.cpp
+  tet_flips.cpp
   mesh_pack.cpp
 )
 # The gmsh (OpenCASCADE) backend, in its own translation unit.

@@ -42,6 +42,12 @@ MeshResult mesh_pack(const Pack& pack, const MeshOptions& options, Progress& pro
     const auto start = std::chrono::steady_clock::now();
     result.mesh = options.backend == MeshBackend::cgal ? detail::mesh_with_cgal(meshed, result.gaps, options, progress)
                                                        : detail::mesh_with_gmsh(meshed, result.gaps, options, progress);
+    // The slivers a backend's optimiser leaves have all four nodes on surfaces (thin caps and
+    // layers between a face and a sphere); flips and new interior nodes mend them.
+    if (options.optimize) {
+      progress.update(0.95, "removing slivers");
+      result.flips = improve_by_flips(result.mesh);
+    }
     result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const Vec3 e = pack.domain.edge_lengths();
     orient_contact_triangles(result.mesh);

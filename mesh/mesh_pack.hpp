@@ -17,6 +17,7 @@
 #include "mesh/gap_policy.hpp"
 #include "mesh/mesh_options.hpp"
 #include "mesh/mesh_quality.hpp"
+#include "mesh/tet_flips.hpp"
 #include "mesh/tet_mesh.hpp"
 #include "packer/pack.hpp"
 #include "packer/progress.hpp"
@@ -28,6 +29,7 @@ struct MeshResult {
   TetMesh mesh;
   GapDecision gaps;        ///< radii meshed, volume fraction change per material
   QualityReport quality;   ///< dihedral angles, radius ratios, inverted elements
+  FlipReport flips;        ///< what the sliver removal after the backend did (tet_flips.hpp)
   std::vector<double> exact_volumes;  ///< per material, of the spheres as meshed (world units^3)
   std::vector<double> mesh_volumes;   ///< per material, sum of tetrahedron volumes
   double seconds = 0;      ///< wall time of the backend
