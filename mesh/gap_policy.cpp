@@ -142,10 +142,11 @@ GapDecision apply_gap_policy(const Pack& pack, const MeshOptions& options) {
   }
   Pack moved = pack;
   std::vector<Candidate> pairs;
-  auto nudge_from = [&](const std::vector<double>& band_radii) {
-    // Neighbour tests with the unshrunk radii and the largest gap: a move never deepens a pair's
-    // deficit, so it never makes the shrink cut deeper.
-    const NudgeResult nudge = nudge_off_periodic_features(moved, resolved, band_radii, surface_size, g_cap);
+  auto nudge_from = [&](const std::vector<double>& band_radii, double pair_gap) {
+    // Neighbour tests with the unshrunk radii: a move never brings a pair closer than pair_gap
+    // (nor deepens a pair already closer), so at a gap g <= pair_gap it never makes the shrink cut
+    // deeper.
+    const NudgeResult nudge = nudge_off_periodic_features(moved, resolved, band_radii, surface_size, pair_gap);
     out.nudged += nudge.moved;
     out.largest_nudge = std::max(out.largest_nudge, nudge.largest_move);
     out.stuck = nudge.stuck;
@@ -156,7 +157,7 @@ GapDecision apply_gap_policy(const Pack& pack, const MeshOptions& options) {
       search.for_each_pair([&](const NearPair& p) { pairs.push_back({p.i, p.j, p.distance}); });
     }
   };
-  nudge_from(resolved);
+  nudge_from(resolved, g_cap);
 
   // Under merge, the pairs closer than g get necks and only the refused ones are shrunk.
   struct Outcome {
@@ -224,8 +225,15 @@ GapDecision apply_gap_policy(const Pack& pack, const MeshOptions& options) {
     o = apply(g, fraction);
   }
   // The shrink may have taken a crossing sphere back into a band: nudge again at the meshed radii.
-  nudge_from(o.radii);
-  o = apply(g, fraction);
+  // The gap is known now, and a move may close a pair's gap down to it (not below), which frees
+  // spheres that the first pass, bound to the largest gap, left stuck.
+  // A sphere the shrink then takes back into a band is nudged again (a few rounds).
+  for (int round = 0; round < 3; ++round) {
+    const std::size_t moved_before = out.nudged;
+    nudge_from(o.radii, g);
+    o = apply(g, fraction);
+    if (out.nudged == moved_before) break;
+  }
   const std::vector<double>& r = o.radii;
   out.min_gap = g;
   out.radii = r;

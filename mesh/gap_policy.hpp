@@ -62,7 +62,9 @@ struct GapDecision {
 /// First, each sphere whose surface grazes a periodic face, edge or corner (periodic_nudge.hpp:
 /// crossing it at less than 30 degrees, or missing it by less than 0.3 surface elements) is moved
 /// by the smallest step that frees it without closing any gap below the largest g_min; moves change
-/// no volume.
+/// no volume. After the shrink (or merge) at the chosen g_min, the spheres in a band at their meshed
+/// radii are nudged again, closing no gap below that g_min (up to three rounds of nudge and shrink):
+/// of 5 000 spheres at phi 0.4, 12 stay in a band (108 with the first pass alone).
 /// Then shrinking solves, in one pass over the near pairs (PairSearch, minimum image), for radii
 /// r_i' <= r_i with r_i' + r_j' <= d_ij - g for every pair, sharing each pair's deficit in
 /// proportion to the radii; rigid walls need r_i' <= clearance_i - g; a sphere whose surface

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <numeric>
 
 #include "packer/pair_search.hpp"
 
@@ -45,15 +47,20 @@ NudgeResult nudge_off_periodic_features(const Pack& pack, const std::vector<doub
       near[p.j].push_back(p.i);
     });
   }
+  // The primitive integer vectors of [-2, 2]^3 (98 directions, about 20 deg apart): the 26 of
+  // [-1, 1]^3 first, so that a move along an axis or a diagonal wins a tie of lengths.
   std::vector<Vec3> directions;
-  for (int x = -1; x <= 1; ++x)
-    for (int y = -1; y <= 1; ++y)
-      for (int z = -1; z <= 1; ++z) {
-        const Vec3 u{static_cast<double>(x), static_cast<double>(y), static_cast<double>(z)};
-        bool moves_only_periodic = true;  // a move along a rigid axis could reach a wall
-        for (int a = 0; a < 3; ++a) moves_only_periodic = moves_only_periodic && (u[a] == 0 || periodic[a]);
-        if (norm2(u) > 0 && moves_only_periodic) directions.push_back(u * (1.0 / norm(u)));
-      }
+  for (int extent = 1; extent <= 2; ++extent)
+    for (int x = -extent; x <= extent; ++x)
+      for (int y = -extent; y <= extent; ++y)
+        for (int z = -extent; z <= extent; ++z) {
+          const int largest = std::max({std::abs(x), std::abs(y), std::abs(z)});
+          if (largest != extent || std::gcd(std::gcd(std::abs(x), std::abs(y)), std::abs(z)) != 1) continue;
+          const Vec3 u{static_cast<double>(x), static_cast<double>(y), static_cast<double>(z)};
+          bool moves_only_periodic = true;  // a move along a rigid axis could reach a wall
+          for (int a = 0; a < 3; ++a) moves_only_periodic = moves_only_periodic && (u[a] == 0 || periodic[a]);
+          if (moves_only_periodic) directions.push_back(u * (1.0 / norm(u)));
+        }
   constexpr int kSteps = 16;
 
   for (std::size_t i = 0; i < pack.size(); ++i) {

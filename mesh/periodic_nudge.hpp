@@ -35,7 +35,8 @@ struct NudgeResult {
 };
 
 /// Moves each resolved sphere that is in the tangency band of a periodic feature by the smallest
-/// displacement, among 26 directions and a ladder of lengths up to the band width, that takes it
+/// displacement, among 98 directions (the primitive integer vectors of [-2, 2]^3) and a ladder of
+/// 16 lengths up to the band width, that takes it
 /// out of every band without bringing it closer than r_i + r_j + @p pair_gap to any neighbour it
 /// was farther from (and without bringing it closer at all to one it was already nearer to).
 /// Spheres that no move frees are left in place ("stuck": the shrink rule then clears them).
