@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-/// @file Gap sites from the near pairs (PairSearch) and the periodic faces; sizes by a hash grid.
+/// @file Gap sites from the near pairs (PairSearch) and the periodic faces, edges and corners;
+/// sizes by a hash grid.
 #include "mesh/gap_sizing.hpp"
 
 #include <algorithm>
@@ -9,8 +10,10 @@
 
 namespace packforge::mesh {
 
-GapSizing::GapSizing(const Pack& pack, const GapDecision& decision, double element_size, double floor_fraction)
+GapSizing::GapSizing(const Pack& pack, const GapDecision& decision, double element_size, double floor_fraction,
+                     double floor_gaps)
     : domain_(pack.domain), h_(element_size), floor_(floor_fraction * element_size), cell_(element_size) {
+  if (decision.min_gap > 0) floor_ = std::min(floor_, floor_gaps * decision.min_gap);
   std::vector<Site> found;
   if (pack.size() > 1) {
     PairSearch search(pack, 1.0, 0.5 * h_);
@@ -20,30 +23,39 @@ GapSizing::GapSizing(const Pack& pack, const GapDecision& decision, double eleme
       const double gap = p.distance - ri - rj;
       if (gap >= 0.5 * h_) return;
       const Vec3 unit = p.displacement * (1.0 / p.distance);
-      found.push_back({domain_.wrap(pack.centres[p.i] + unit * (ri + 0.5 * gap)), gap, ri * rj / (ri + rj)});
+      found.push_back({domain_.wrap(pack.centres[p.i] + unit * (ri + 0.5 * gap)), gap, ri * rj / (ri + rj), floor_});
     });
   }
-  // Periodic faces: a sphere whose surface passes within h/2 of the face plane.
+  // Periodic faces, edges and corners: a sphere whose surface passes within h/2 of the feature,
+  // outside it or inside (a cap). Near tangency the separation grows as rho^2 / (2 r) along
+  // the feature as between two spheres, so the same size rule applies with r_red = r. These
+  // sites take no floor: the gap policy's nudge leaves a sphere this near a feature only where no
+  // move freed it, which is rare, and the tetrahedra there are bounded by surfaces on every side
+  // (no flip or new node can mend them); pair gaps, thousands of them, keep the floor.
   const auto periodic = domain_.periodic_axes();
   const Vec3 lo = domain_.lower(), up = domain_.upper();
   for (std::size_t i = 0; i < pack.size(); ++i) {
     const double r = decision.radii[i];
     if (r <= 0) continue;
     const Vec3 c = domain_.wrap(pack.centres[i]);
-    for (int a = 0; a < 3; ++a) {
-      if (!periodic[a]) continue;
-      for (double plane : {lo[a], up[a]}) {
-        const double d = std::abs(c[a] - plane);
-        const double gap = std::abs(d - r);
-        if (gap >= 0.5 * h_) continue;
+    for (int mask = 1; mask < 8; ++mask) {
+      bool usable = true;
+      for (int a = 0; a < 3; ++a) usable = usable && (!(mask >> a & 1) || periodic[a]);
+      if (!usable) continue;
+      for (int ends = 0; ends < 8; ++ends) {
+        if (ends & ~mask) continue;  // each feature once
         Vec3 foot = c;
-        foot[a] = plane;
-        found.push_back({domain_.wrap(foot), gap, r});
+        for (int a = 0; a < 3; ++a) {
+          if (mask >> a & 1) foot[a] = (ends >> a & 1) ? up[a] : lo[a];
+        }
+        const double gap = std::abs(norm(c - foot) - r);
+        if (gap >= 0.5 * h_) continue;
+        found.push_back({domain_.wrap(foot), gap, r, 0.0});
       }
     }
   }
   for (const auto& s : found) cell_ = std::max(cell_, std::sqrt(s.r_red * std::max(h_ - 2 * s.gap, 0.0)));
-  for (const auto& s : found) add(s.centre, s.gap, s.r_red);
+  for (const auto& s : found) add(s);
 }
 
 std::int64_t GapSizing::key(int i, int j, int k) const {
@@ -51,9 +63,10 @@ std::int64_t GapSizing::key(int i, int j, int k) const {
          (static_cast<std::int64_t>(k) * 83492791);
 }
 
-void GapSizing::add(const Vec3& centre, double gap, double r_red) {
+void GapSizing::add(const Site& site) {
+  const Vec3& centre = site.centre;
   const auto index = static_cast<std::uint32_t>(sites_.size());
-  sites_.push_back({centre, gap, r_red});
+  sites_.push_back(site);
   grid_.emplace(key(static_cast<int>(std::floor(centre.x / cell_)), static_cast<int>(std::floor(centre.y / cell_)),
                     static_cast<int>(std::floor(centre.z / cell_))),
                 index);
@@ -84,7 +97,7 @@ double GapSizing::size_at(const Vec3& x) const {
         for (auto it = range.first; it != range.second; ++it) {
           const Site& s = sites_[it->second];
           const double rho2 = norm2(domain_.minimum_image(p - s.centre));
-          size = std::min(size, std::max(floor_, 2 * (s.gap + rho2 / (2 * s.r_red))));
+          size = std::min(size, std::max(s.floor, 2 * (s.gap + rho2 / (2 * s.r_red))));
         }
       }
   return size;

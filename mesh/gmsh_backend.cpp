@@ -215,6 +215,7 @@ TetMesh run(const Pack& pack, const GapDecision& decision, const MeshOptions& op
   progress.update(0.15, "meshing surfaces");
   gmsh::model::mesh::generate(2);
   check_cancel(progress);
+  progress.update(0.3, "making the particle surfaces convex");
   // Only sphere patches facing the binder (not merged necks' cylinder walls, nor contact caps,
   // which lie on the other particle's sphere).
   std::map<int, Piece> sphere_patches;

@@ -115,6 +115,32 @@ TEST(GapSizing, SeesGapsAcrossPeriodicFacesFromBothSides) {
   EXPECT_DOUBLE_EQ(sizing.size_at({5, 5, 5}), 1.0);
 }
 
+TEST(GapSizing, FloorsPairGapsAtSevenGapsUpToAQuarterOfH) {
+  Pack pack = testing::empty_pack(Domain::periodic_box({10, 10, 10}));
+  pack.add({4, 5, 5}, 1.0, 0);
+  pack.add({6.02, 5, 5}, 1.0, 0);  // gap 0.02, centre (5.01, 5, 5)
+  // An explicit g_min of 0.02: floor min(0.25 h, 7 g) = 0.14, above twice the gap.
+  const GapDecision thin = apply_gap_policy(pack, {.element_size = 1.0, .min_gap = 0.02});
+  ASSERT_NEAR(thin.min_gap, 0.02, 1e-12);
+  EXPECT_NEAR(GapSizing(pack, thin, 1.0).size_at({5.01, 5, 5}), 7 * 0.02, 1e-9);
+  // A g_min of 0.05 puts 7 g above h / 4: the floor is h / 4 (the shrink opened the gap to 0.05).
+  const GapDecision wide = apply_gap_policy(pack, {.element_size = 1.0, .min_gap = 0.05});
+  EXPECT_NEAR(GapSizing(pack, wide, 1.0).size_at({5.01, 5, 5}), 0.25, 1e-9);
+}
+
+TEST(GapSizing, RefinesAtAPeriodicEdgeASphereNearlyTouches) {
+  Pack pack = testing::empty_pack(Domain::periodic_box({10, 10, 10}));
+  // 1.05 from the edge x = y = 0 (gap 0.05 to it), crossing both faces at 42 deg (gap 0.2575).
+  const double c = 1.05 / std::sqrt(2.0);
+  pack.add({c, c, 5}, 1.0, 0);
+  const GapDecision d = apply_gap_policy(pack, {.element_size = 1.0, .min_gap = 0.0});
+  const GapSizing sizing(pack, d, 1.0);
+  EXPECT_EQ(sizing.sites(), 3u);  // the two faces and the edge
+  // Twice the gap on the edge, no floor, and at its periodic images.
+  for (const Vec3& x : {Vec3{0, 0, 5}, Vec3{10, 0, 5}, Vec3{10, 10, 5}}) EXPECT_NEAR(sizing.size_at(x), 0.1, 1e-9);
+  EXPECT_NEAR(sizing.size_at({0, 0, 5.3}), 2 * (0.05 + 0.09 / 2), 1e-9);
+}
+
 TEST(Quality, RegularTetrahedron) {
   const Vec3 a{1, 1, 1}, b{1, -1, -1}, c{-1, 1, -1}, d{-1, -1, 1};
   for (double angle : dihedral_angles(a, b, c, d)) EXPECT_NEAR(angle, std::acos(1.0 / 3.0), 1e-12);
