@@ -289,20 +289,22 @@ void LsEngine::test_batch(Swept& best) const {
   double times[CandidateBatch::capacity + CandidateBatch::lanes - 1];
   contact_times(body_.data(), best.self, b, best.query, times);
   // In search order, strictly earlier only: the first of equal times wins, as one at a time.
-  bool improved = false;
+  // Selects, not branches: which candidate improves on the best is unpredictable.
+  double earliest = best.time;
+  int first = -1;
   for (int k = 0; k < b.count; ++k) {
-    if (times[k] < best.time) {
-      best.time = times[k];
-      best.partner = b.id[k];
-      improved = true;
-    }
+    const bool earlier = times[k] < earliest;
+    earliest = earlier ? times[k] : earliest;
+    first = earlier ? k : first;
   }
-  b.count = 0;
-  if (improved) {
+  if (first >= 0) {
+    best.time = earliest;
+    best.partner = b.id[first];
     best.kind = EventKind::pair;
     best.bound();
     __builtin_prefetch(&prediction_[best.partner]);  // its course is recorded with the prediction
   }
+  b.count = 0;
 }
 
 void LsEngine::scan_cell(std::uint32_t i, const CellAddress& c, const Vec3& shift, bool descend,
