@@ -85,6 +85,22 @@ MergePlan plan_merges(const Pack& pack, const std::vector<double>& radii, const 
       const Vec3 ck = middle + n.displacement;
       refused = distance_to_segment(ck, start, end) < radii[n.j] + a + min_gap;
     });
+    // A periodic face meets a neck's wall at asin(|u . n|) at least, grazes it when the axis runs
+    // along the face, and cuts the junctions of wall and spheres when it passes near them; on
+    // the 500-sphere benchmark pack such cuts gave OpenCASCADE edges of large tolerance (a domain
+    // face no longer flat) even at 30 degrees and more. So no neck comes within a + g of a
+    // periodic face plane: bodies cross periodic faces through their spheres only.
+    const auto periodic = domain.periodic_axes();
+    const Vec3 wrapped = domain.wrap(start), lower = domain.lower(), edges = domain.edge_lengths();
+    for (int k = 0; k < 3 && !refused; ++k) {
+      if (!periodic[k]) continue;
+      const double x0 = wrapped[k], x1 = x0 + (end - start)[k];
+      const double low = std::min(x0, x1) - a - min_gap, high = std::max(x0, x1) + a + min_gap;
+      for (int m = -1; m <= 2 && !refused; ++m) {
+        const double plane = lower[k] + m * edges[k];
+        refused = low <= plane && plane <= high;
+      }
+    }
     const NeckSite at_i{u, std::asin(a / ri)}, at_j{u * -1.0, std::asin(a / rj)};
     auto clear = [](const std::vector<NeckSite>& taken, const NeckSite& s) {
       for (const auto& t : taken) {

@@ -64,7 +64,10 @@ struct MergePlan {
 /// - pass within min_gap of a third sphere (the neck would cut it), or
 /// - meet another neck on one of its spheres: the two necks' circles on that sphere must be apart
 ///   by half their angular radii again (asin(a / r) each), so that the binder between them is a
-///   band, not a sliver.
+///   band, not a sliver, or
+/// - come within a + g_min of a periodic face plane (bodies cross periodic faces through their
+///   spheres only: a face cutting a neck's wall or its junctions with the spheres gave
+///   OpenCASCADE edges of large tolerance).
 /// A refused pair is in MergePlan::unmerged (the caller shrinks it, as the shrink policy would).
 /// @param pack the pack at the meshed centres (domain, centres)
 /// @param radii per particle, the radius to mesh (0: not meshed), world units

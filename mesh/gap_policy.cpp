@@ -159,7 +159,7 @@ GapDecision apply_gap_policy(const Pack& pack, const MeshOptions& options) {
   };
   nudge_from(resolved, g_cap);
 
-  // Under merge, the pairs closer than g get necks and only the refused ones are shrunk.
+  // Under merge, the pairs closer than g_cap get necks and only the refused ones are shrunk, to g.
   struct Outcome {
     std::vector<double> radii;
     std::vector<MergeCandidate> joined;
@@ -175,7 +175,7 @@ GapDecision apply_gap_policy(const Pack& pack, const MeshOptions& options) {
     std::vector<MergeCandidate> candidates;
     candidates.reserve(pairs.size());
     for (const auto& p : pairs) candidates.push_back({p.i, p.j, p.distance});
-    MergePlan plan = plan_merges(moved, resolved, candidates, g, fraction);
+    MergePlan plan = plan_merges(moved, resolved, candidates, g_cap, fraction);
     std::vector<Candidate> to_shrink;
     for (const auto& p : plan.unmerged) to_shrink.push_back({p.i, p.j, p.distance});
     o.radii = shrink(moved, resolved, to_shrink, g);
@@ -208,19 +208,29 @@ GapDecision apply_gap_policy(const Pack& pack, const MeshOptions& options) {
       }
       g = good;
     } else {
-      // The necks' volume grows like f^4: bisect for the largest fraction within the allowed
-      // change, down to the thinnest neck that still meshes well.
+      // The necks' volume grows like f^4, the refused pairs' shrink like g. The necks first: if
+      // they alone (g = 0) exceed the change allowed, bisect for the largest fraction within it,
+      // down to the thinnest neck that still meshes well. Then, as under shrink, the largest g.
       const double floor = std::min(kSmallestNeckFraction, options.neck_fraction);
-      if (largest_change(apply(g, floor)) > options.max_fraction_change) {
-        fraction = floor;
-      } else {
-        double good = floor, bad = options.neck_fraction;
-        for (int it = 0; it < 30; ++it) {
-          const double mid = 0.5 * (good + bad);
-          (largest_change(apply(g, mid)) <= options.max_fraction_change ? good : bad) = mid;
+      auto within = [&](double gap, double f) { return largest_change(apply(gap, f)) <= options.max_fraction_change; };
+      if (!within(0.0, fraction)) {
+        if (!within(0.0, floor)) {
+          fraction = floor;
+        } else {
+          double good = floor, bad = options.neck_fraction;
+          for (int it = 0; it < 30; ++it) {
+            const double mid = 0.5 * (good + bad);
+            (within(0.0, mid) ? good : bad) = mid;
+          }
+          fraction = good;
         }
-        fraction = good;
       }
+      double good = 0, bad = g_cap;
+      for (int it = 0; it < 40; ++it) {
+        const double mid = 0.5 * (good + bad);
+        (within(mid, fraction) ? good : bad) = mid;
+      }
+      g = good;
     }
     o = apply(g, fraction);
   }
@@ -236,6 +246,7 @@ GapDecision apply_gap_policy(const Pack& pack, const MeshOptions& options) {
   }
   const std::vector<double>& r = o.radii;
   out.min_gap = g;
+  out.merge_gap = merging ? g_cap : 0.0;
   out.radii = r;
   out.centres = moved.centres;
   out.policy = options.gap_policy;

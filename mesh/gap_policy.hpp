@@ -55,6 +55,8 @@ struct GapDecision {
   std::size_t largest_body = 0;  ///< particles in the largest merged body
   std::size_t unmerged = 0;      ///< pairs below g_min whose neck was refused (shrunk instead)
   double neck_fraction = 0;      ///< neck radius / smaller radius of its pair, as applied
+  /// Pairs closer than this were joined (or, refused, shrunk apart to min_gap), world units.
+  double merge_gap = 0;
 };
 
 /// Applies the cutoff and the gap policy of @p options (shrink or merge) to @p pack.
@@ -72,9 +74,11 @@ struct GapDecision {
 /// disc on the face) is shrunk to clear it by g/2.
 /// Under the merge policy the pairs closer than g are joined by necks instead (gap_merge.hpp:
 /// plan_merges; the pairs it refuses are shrunk as above), and walls and periodic features are
-/// cleared as above. The necks add volume; with the default g_min, when the largest change of a
-/// material exceeds max_fraction_change, the neck fraction is lowered (bisection) towards
-/// kSmallestNeckFraction, and what remains is reported.
+/// cleared as above. The necks add volume, the shrinking removes some; with the default g_min,
+/// when the largest change of a material exceeds max_fraction_change, first the neck fraction is
+/// lowered (bisection, towards kSmallestNeckFraction) until the necks alone are within it, then
+/// the gap the refused pairs, walls and periodic features are shrunk to (min_gap) is bisected as
+/// under shrink; pairs closer than the unreduced g (merge_gap) are still joined.
 /// @param pack a well-formed pack (check_well_formed)
 /// @param options element_size, min_gap, cutoff_diameter, default_gap_fraction, max_fraction_change
 /// @throws ScenarioError for invalid options

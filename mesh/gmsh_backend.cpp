@@ -50,6 +50,25 @@ BoundingBox bounding_box(int dim, int tag) {
   return b;
 }
 
+// The box of a boundary surface from its bounding curves. OpenCASCADE's box of a domain face
+// with many holes can be loose by a tenth of the face (seen with the merge policy's 3-D
+// fragment of 500 spheres: a face on x = 0 boxed from -1.8 to 1.8), while its curves' boxes
+// are tight; a flat face is spanned by its curves.
+BoundingBox boundary_box(int surface) {
+  gmsh::vectorpair curves;
+  gmsh::model::getBoundary({{2, surface}}, curves, false, false, false);
+  if (curves.empty()) return bounding_box(2, surface);
+  BoundingBox b{{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}};
+  for (const auto& [dim, curve] : curves) {
+    const BoundingBox e = bounding_box(1, std::abs(curve));
+    for (int a = 0; a < 3; ++a) {
+      b.lo[a] = std::min(b.lo[a], e.lo[a]);
+      b.hi[a] = std::max(b.hi[a], e.hi[a]);
+    }
+  }
+  return b;
+}
+
 // The side a boundary surface lies on: flat in one axis at the domain's lower or upper bound.
 std::int32_t classify_side(const BoundingBox& b, const Domain& domain, double tol) {
   const Vec3 lo = domain.lower(), up = domain.upper();
@@ -154,7 +173,7 @@ TetMesh run(const Pack& pack, const GapDecision& decision, const MeshOptions& op
     std::vector<int> volumes;
     for (int v : up) if (volume_piece.count(v)) volumes.push_back(v);
     if (volumes.size() == 1) {
-      const std::int32_t side = classify_side(bounding_box(2, s), domain, 10 * tol);
+      const std::int32_t side = classify_side(boundary_box(s), domain, 10 * tol);
       surface_tag[s] = side;
       side_surfaces[side].push_back(s);
     } else if (volumes.size() == 2) {
@@ -186,9 +205,9 @@ TetMesh run(const Pack& pack, const GapDecision& decision, const MeshOptions& op
     // quadratic in the surfaces per face (a few hundred on a 5000-sphere pack).
     std::vector<BoundingBox> lower_box;
     lower_box.reserve(lower.size());
-    for (int master : lower) lower_box.push_back(bounding_box(2, master));
+    for (int master : lower) lower_box.push_back(boundary_box(master));
     for (int slave : side_surfaces[2 + 2 * a]) {
-      const BoundingBox bs = bounding_box(2, slave);
+      const BoundingBox bs = boundary_box(slave);
       int found = -1;
       for (std::size_t m = 0; m < lower.size(); ++m) {
         const int master = lower[m];

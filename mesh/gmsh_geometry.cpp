@@ -234,6 +234,7 @@ PackGeometry build_pack_geometry(const Pack& pack, const GapDecision& decision, 
   std::vector<Cutting> cutting;
   gmsh::vectorpair solids;  // the 3-D path's tools
   std::vector<Piece> solid_piece;
+  std::vector<SolidRequest> requests;  // what solid_piece describes, built after the loop
   // Enclosed spheres are added only after the cut: gmsh checks every face it unbinds against
   // every bound volume (and every curve against every bound face), so each sphere present
   // during the fragment and the clean-up would cost there once per cut piece.
@@ -254,17 +255,19 @@ PackGeometry build_pack_geometry(const Pack& pack, const GapDecision& decision, 
         for (int sz = -range[2]; sz <= range[2]; ++sz) {
           const Vec3 image = c + Vec3{sx * edges.x, sy * edges.y, sz * edges.z};
           if (!reaches_domain(domain, image, necks.reach(i))) continue;
-          const int solid = add_particle_solid(decision, necks, i, image, sphere_maker);
           const Piece image_piece{piece.material, piece.particle, image};
           if (separated) {
+            const int solid = add_sphere(domain, image, r);
             cutting.push_back({gmsh::model::occ::getMaxTag(2), image_piece, r, {}, {}});
             gmsh::model::occ::remove({{3, solid}}, false);
           } else {
-            solids.emplace_back(3, solid);
+            requests.push_back({i, image});
             solid_piece.push_back(image_piece);
           }
         }
   }
+  // The 3-D path's solids: spheres, and under merge the particles with their necks.
+  for (int solid : add_particle_solids(decision, necks, requests, sphere_maker)) solids.emplace_back(3, solid);
   check_cancel(progress);
   PackGeometry out;
   if (!separated) {

@@ -1,45 +1,121 @@
 // SPDX-License-Identifier: MIT
-/// @file The OpenCASCADE booleans of a merged particle's solid (gmsh occ fuse and cut).
+/// @file The OpenCASCADE booleans of merged particles' solids (gmsh occ fuse and cut, by batch).
 #include "mesh/gmsh_necks.hpp"
 
 #include <gmsh.h>
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <set>
+#include <tuple>
 
 #include "packer/errors.hpp"
 
 namespace packforge::mesh::detail {
 
 OwnedNecks::OwnedNecks(const GapDecision& decision)
-    : owned_(decision.radii.size()), reach_(decision.radii) {
+    : owned_(decision.radii.size()), reach_(decision.radii), batch_(decision.radii.size(), -1) {
+  std::vector<std::vector<std::uint32_t>> joined(decision.radii.size());
   for (const auto& neck : decision.necks) {
     owned_[neck.owner].push_back(&neck);
+    joined[neck.owner].push_back(neck.other);
+    joined[neck.other].push_back(neck.owner);
     // The neck's farthest point outside the other sphere: on the circle where the cylinder meets
     // it, at distance d - sqrt(r_other^2 - a^2) along the axis and a from it.
     const double r = decision.radii[neck.other], a = neck.radius;
     const double along = norm(neck.axis) - std::sqrt(r * r - a * a);
     reach_[neck.owner] = std::max(reach_[neck.owner], std::hypot(along, a));
   }
-}
-
-int add_neck_cylinder(const Neck& neck, const Vec3& centre) {
-  return gmsh::model::occ::addCylinder(centre.x, centre.y, centre.z, neck.axis.x, neck.axis.y, neck.axis.z, neck.radius);
-}
-
-int fuse_and_cut(int sphere, const std::vector<int>& cylinders, const std::vector<int>& others) {
-  gmsh::vectorpair tools, fused, result;
-  std::vector<gmsh::vectorpair> map;
-  for (int c : cylinders) tools.emplace_back(3, c);
-  gmsh::model::occ::fuse({{3, sphere}}, tools, fused, map);
-  gmsh::vectorpair cutters;
-  for (int o : others) cutters.emplace_back(3, o);
-  gmsh::model::occ::cut(fused, cutters, result, map);
-  if (result.size() != 1 || result[0].first != 3) {
-    throw GeometryError("gmsh backend: a merged particle with its necks is not one solid (" +
-                        std::to_string(result.size()) + " pieces)");
+  for (std::size_t i = 0; i < owned_.size(); ++i) {
+    if (owned_[i].empty()) continue;
+    std::set<int> taken;
+    for (auto j : joined[i]) if (batch_[j] >= 0) taken.insert(batch_[j]);
+    int b = 0;
+    while (taken.count(b)) ++b;
+    batch_[i] = b;
   }
-  return result[0].second;
+}
+
+namespace {
+
+// The volume each input object became, checked to be one volume per object, all distinct.
+std::vector<int> one_volume_each(const std::vector<gmsh::vectorpair>& map, std::size_t objects, const char* step) {
+  std::vector<int> out(objects);
+  std::set<int> seen;
+  for (std::size_t k = 0; k < objects; ++k) {
+    if (map[k].size() != 1 || map[k][0].first != 3 || !seen.insert(map[k][0].second).second) {
+      throw GeometryError(std::string("gmsh backend: the ") + step +
+                          " of merged particles with their necks did not give one solid per particle");
+    }
+    out[k] = map[k][0].second;
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<int> add_particle_solids(const GapDecision& decision, const OwnedNecks& necks,
+                                     const std::vector<SolidRequest>& requests,
+                                     const std::function<int(const Vec3&, double)>& sphere_maker) {
+  struct Batch {
+    std::vector<std::size_t> members;  // request indices
+    gmsh::vectorpair spheres, cylinders;
+    // The spheres the necks end on, once each (two owners may end a neck on the same sphere).
+    std::map<std::tuple<std::size_t, long long, long long, long long>, Vec3> others;
+  };
+  std::vector<int> tags(requests.size());
+  std::map<int, Batch> batches;
+  for (std::size_t k = 0; k < requests.size(); ++k) {
+    const auto& [i, centre] = requests[k];
+    tags[k] = sphere_maker(centre, decision.radii[i]);
+    if (necks.of(i).empty()) continue;
+    Batch& b = batches[necks.batch()[i]];
+    b.members.push_back(k);
+    b.spheres.emplace_back(3, tags[k]);
+    for (const Neck* neck : necks.of(i)) {
+      // The cylinder ends inside the other sphere, where it cannot meet another owner's
+      // cylinder ending in that sphere (two necks' axes there are 1.5 (theta_1 + theta_2)
+      // apart at least, plan_merges): e = (sqrt(r^2 - a^2) + 0.7 r) / 2 from its centre, beyond
+      // the circle where it enters the sphere.
+      const double r = decision.radii[neck->other], a = neck->radius, d = norm(neck->axis);
+      const Vec3 stem = neck->axis * ((d - 0.5 * (std::sqrt(r * r - a * a) + 0.7 * r)) / d);
+      b.cylinders.emplace_back(3, gmsh::model::occ::addCylinder(centre.x, centre.y, centre.z, stem.x, stem.y, stem.z, a));
+      const Vec3 other = centre + neck->axis;
+      // Images of one particle lie a period apart: a key on a coarse grid of the centre tells them apart.
+      const double cell = 0.5 * decision.radii[neck->other];
+      b.others.emplace(std::make_tuple(static_cast<std::size_t>(neck->other), std::llround(other.x / cell),
+                                       std::llround(other.y / cell), std::llround(other.z / cell)),
+                       other);
+    }
+  }
+  for (auto& [index, b] : batches) {
+    gmsh::vectorpair fused, cut;
+    std::vector<gmsh::vectorpair> map;
+    gmsh::model::occ::fuse(b.spheres, b.cylinders, fused, map);
+    // gmsh 4.8 leaves the fuse's map empty: each solid is the member's whose centre is nearest
+    // its centre of mass (a neck moves that by a fraction of a percent of the radius).
+    std::vector<gmsh::vectorpair> owner(b.members.size());
+    for (const auto& [dim, tag] : fused) {
+      if (dim != 3) continue;
+      Vec3 g;
+      gmsh::model::occ::getCenterOfMass(3, tag, g.x, g.y, g.z);
+      std::size_t best = 0;
+      for (std::size_t q = 1; q < b.members.size(); ++q) {
+        if (norm(requests[b.members[q]].centre - g) < norm(requests[b.members[best]].centre - g)) best = q;
+      }
+      const auto& request = requests[b.members[best]];
+      if (norm(request.centre - g) < 0.5 * decision.radii[request.particle]) owner[best].emplace_back(3, tag);
+    }
+    const std::vector<int> solids = one_volume_each(owner, b.members.size(), "fuse");
+    gmsh::vectorpair objects, cutters;
+    for (int s : solids) objects.emplace_back(3, s);
+    for (const auto& [key, other] : b.others) cutters.emplace_back(3, sphere_maker(other, decision.radii[std::get<0>(key)]));
+    gmsh::model::occ::cut(objects, cutters, cut, map);
+    const std::vector<int> result = one_volume_each(map, objects.size(), "cut");
+    for (std::size_t q = 0; q < b.members.size(); ++q) tags[b.members[q]] = result[q];
+  }
+  return tags;
 }
 
 }  // namespace packforge::mesh::detail

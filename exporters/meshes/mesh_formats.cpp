@@ -30,8 +30,9 @@ void write_mesh_report(const std::filesystem::path& path, const mesh::MeshResult
   // The merge policy: pairs joined by necks, the bodies they make, refused pairs (shrunk).
   put(out, "gap_policy = {}\n", r.gaps.policy == mesh::GapPolicy::merge ? "merge" : "shrink");
   if (r.gaps.policy == mesh::GapPolicy::merge) {
-    put(out, "merged_pairs = {}\nmerged_bodies = {}\nlargest_body = {}\npairs_shrunk_instead = {}\nneck_fraction = {}\n",
-        r.gaps.necks.size(), r.gaps.bodies, r.gaps.largest_body, r.gaps.unmerged, r.gaps.neck_fraction);
+    put(out, "merge_gap = {}\nmerged_pairs = {}\nmerged_bodies = {}\nlargest_body = {}\npairs_shrunk_instead = {}\n"
+        "neck_fraction = {}\n",
+        r.gaps.merge_gap, r.gaps.necks.size(), r.gaps.bodies, r.gaps.largest_body, r.gaps.unmerged, r.gaps.neck_fraction);
   }
   // Particles moved off grazing contact with periodic faces (volume unchanged); their meshed
   // centres are the ones in the mesh, not the pack's.

@@ -182,10 +182,10 @@ void write_openfoam(const std::filesystem::path& case_folder, const mesh::TetMes
     // Between materials: particle/binder, and AP/Al contacts of merged particles; two particles
     // of one material in one merged body have no interface. The zone's orientation is that of
     // the triangles: out of the higher material index (the particle; Al against AP).
-    const std::int32_t owner = m.tet_material[pf.owner], neighbour = m.tet_material[pf.neighbour];
-    if (owner == neighbour) continue;
+    const std::int32_t owner_material = m.tet_material[pf.owner], neighbour_material = m.tet_material[pf.neighbour];
+    if (owner_material == neighbour_material) continue;
     zone.push_back(number[f]);
-    flip.push_back(owner < neighbour ? 1 : 0);
+    flip.push_back(owner_material < neighbour_material ? 1 : 0);
   }
   fmt::format_to(out(face_zones), "{}1\n(\ninterface\n{{\n    type faceZone;\nfaceLabels      List<label> {}\n(\n",
                  header("regIOobject", "faceZones"), zone.size());

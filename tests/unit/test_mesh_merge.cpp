@@ -89,6 +89,33 @@ TEST(GapMerge, ANeckThatWouldCutAThirdSphereIsRefusedAndThePairShrunk) {
   const double gap01 = norm(d.centres[1] - d.centres[0]) - d.radii[0] - d.radii[1];
   EXPECT_GE(gap01, g - 1e-12);
   EXPECT_EQ(d.shrunk, 2u);
+
+  // With the default g_min the refused pair's shrink (about 1.5 g of AP's volume) exceeds the
+  // 1 % budget: the gap it is shrunk to is bisected as under shrink, the necks keep their width
+  // and the pairs closer than the unreduced g are still joined.
+  const GapDecision by_default = apply_gap_policy(pack, {.element_size = 1.0, .gap_policy = GapPolicy::merge});
+  EXPECT_DOUBLE_EQ(by_default.merge_gap, 0.1);
+  EXPECT_DOUBLE_EQ(by_default.neck_fraction, 0.3);
+  EXPECT_EQ(by_default.necks.size(), 2u);
+  EXPECT_EQ(by_default.unmerged, 1u);
+  EXPECT_LT(by_default.min_gap, 0.01);
+  EXPECT_GT(by_default.min_gap, 0.003);
+  EXPECT_LE(by_default.largest_relative_change, 0.01 + 1e-9);
+  EXPECT_GE(norm(by_default.centres[1] - by_default.centres[0]) - by_default.radii[0] - by_default.radii[1],
+            by_default.min_gap - 1e-12);
+}
+
+TEST(GapMerge, ANeckAlongAPeriodicFaceIsRefused) {
+  // Two touching spheres whose axis runs 0.25 from the face y = 0, parallel to it: the face would
+  // graze the neck's wall. The same pair away from the face keeps its neck.
+  for (const double y : {0.25, 5.0}) {
+    Pack pack = testing::empty_pack(Domain::periodic_box({10, 10, 10}));
+    pack.add({3, y, 5}, 1.0, 0);
+    pack.add({5, y, 5}, 1.0, 0);
+    const GapDecision d = apply_gap_policy(pack, {.element_size = 1.0, .min_gap = 0.1, .gap_policy = GapPolicy::merge});
+    EXPECT_EQ(d.necks.size(), y < 1 ? 0u : 1u) << y;
+    EXPECT_EQ(d.unmerged, y < 1 ? 1u : 0u) << y;
+  }
 }
 
 TEST(GapMerge, TheDefaultBudgetThinsTheNecks) {
@@ -99,6 +126,7 @@ TEST(GapMerge, TheDefaultBudgetThinsTheNecks) {
     for (int y = 0; y < 4; ++y) pack.add({1.5 + 2 * x, 1.5 + 2 * y, 2.0}, 1.0, 0);
   const GapDecision wide = apply_gap_policy(pack, {.element_size = 1.0, .gap_policy = GapPolicy::merge});
   EXPECT_DOUBLE_EQ(wide.neck_fraction, 0.3);
+  EXPECT_DOUBLE_EQ(wide.merge_gap, 0.1);
   EXPECT_EQ(wide.necks.size(), 32u);
   EXPECT_EQ(wide.largest_body, 16u);  // the body spans the periodic box in x and y
   EXPECT_NEAR(wide.largest_relative_change, 2 * neck_volume(1, 1, 2, 0.3) / sphere_volume(1), 1e-9);
@@ -233,14 +261,15 @@ TEST_P(ApAlContact, HasTheContactInterfaceOfTheNeck) {
 
 INSTANTIATE_TEST_SUITE_P(Backends, ApAlContact, ::testing::Values("gmsh", "cgal"));
 
-// A chain of three touching spheres whose second contact lies on the periodic face x = 0: the
-// neck crosses the face at 60 degrees and is built, like the spheres, from periodic images.
+// A chain of three touching spheres, the last two crossing the periodic face x = 8 (at 46
+// degrees): the body is cut by the face and its images, necks included, fill the other side.
+// (No neck comes near a periodic face: gap_merge.hpp.)
 TEST(GmshMerge, ChainAcrossAPeriodicFaceGivesAPeriodicMesh) {
   const Domain domain = Domain::periodic_box({8, 6, 5});
   Pack pack = testing::empty_pack(domain);
-  pack.add({5.5, 2.5, 2.5}, 1.0, 0);
-  pack.add({7.5, 2.5, 2.5}, 1.0, 0);
-  pack.add({0.5, 2.5 + std::sqrt(3.0), 2.5}, 1.0, 1);  // 7.5 + 2 (cos 60, sin 60) wrapped
+  pack.add({5.3, 2.5, 2.5}, 1.0, 0);
+  pack.add({7.3, 2.5, 2.5}, 1.0, 0);
+  pack.add({7.3, 4.5, 2.5}, 1.0, 1);
   NullProgress progress;
   const MeshResult result =
       mesh_pack(pack, {.element_size = 0.5, .min_gap = 0.05, .gap_policy = GapPolicy::merge}, progress);
@@ -256,7 +285,13 @@ TEST(GmshMerge, ChainAcrossAPeriodicFaceGivesAPeriodicMesh) {
   for (double v : result.mesh_volumes) total += v;
   EXPECT_NEAR(total, domain.volume(), 1e-6 * domain.volume());
   for (std::size_t k = 1; k < 3; ++k) EXPECT_NEAR(result.mesh_volumes[k] / result.exact_volumes[k], 1.0, 0.07) << k;
-  // The AP/Al contact across the face is there, and the periodic nodes match one to one.
+  // The AP/Al contact is there, the body's caps on both faces, and the periodic nodes match one
+  // to one.
+  std::set<std::int32_t> on_lower_face;
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
+    for (auto v : mesh.tets[t])
+      if (mesh.nodes[v].x < 1e-9 && mesh.tet_particle[t] >= 0) on_lower_face.insert(mesh.tet_particle[t]);
+  EXPECT_EQ(on_lower_face, (std::set<std::int32_t>{1, 2}));
   const auto tags = triangle_tags(mesh);
   EXPECT_TRUE(std::find(tags.begin(), tags.end(), contact_tag(1, 2)) != tags.end());
   for (int a = 0; a < 3; ++a) {
