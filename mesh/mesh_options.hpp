@@ -37,7 +37,8 @@ struct MeshOptions {
   double neck_fraction = 0.3;
   /// Elements per 2 pi of a particle's curvature (size = 2 pi r / n, bounded by element_size).
   double elements_per_circle = 16;
-  /// Run the backend's optimiser (gmsh: Mesh.Optimize; CGAL: perturb and exude).
+  /// Run the backend's optimiser (gmsh: Mesh.Optimize; CGAL: perturb and exude), then the sliver
+  /// removal on the finished mesh (tet_flips.hpp).
   bool optimize = true;
 };
 
