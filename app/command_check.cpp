@@ -27,8 +27,9 @@ int command_check(const std::filesystem::path& scene_file) {
   }
   fmt::print("particles   {}, nominal packing fraction {:.6f}\n", scene.population.diameters.size(),
              scene.population.nominal_fraction);
-  fmt::print("packing     {}-algorithm, epsilon {:g}, {}, seed {}\n",
+  fmt::print("packing     {}-algorithm, epsilon {:g} over {} pass{}, {}, seed {}\n",
              scene.packing.algorithm == GrowthAlgorithm::T ? "T" : "a", scene.packing.jamming_epsilon,
+             scene.packing.jamming_passes, scene.packing.jamming_passes == 1 ? "" : "es",
              options.target_fraction ? fmt::format("stop at fraction {:.6f}", *options.target_fraction)
                                      : std::string("until jammed"),
              scene.packing.seed);

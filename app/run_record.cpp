@@ -41,6 +41,7 @@ nlohmann::json domain_json(const Domain& d) {
 nlohmann::json packing_json(const PackingSection& p) {
   nlohmann::json j{{"algorithm", p.algorithm == GrowthAlgorithm::T ? "T" : "a"},
                    {"jamming_epsilon", p.jamming_epsilon},
+                   {"jamming_passes", p.jamming_passes},
                    {"seed", p.seed},
                    {"max_events", p.max_events},
                    {"max_wall_seconds", p.max_wall_seconds},

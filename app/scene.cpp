@@ -127,6 +127,10 @@ PackingSection read_packing(TableReader t) {
   }
   p.jamming_epsilon = t.positive("jamming_epsilon", t.number("jamming_epsilon", 1e-4));
   if (p.jamming_epsilon >= 1) t.fail("jamming_epsilon", "must be below 1");
+  if (auto k = t.count("jamming_passes")) {
+    if (*k < 1 || *k > 1000) t.fail("jamming_passes", "must be a whole number of passes from 1 to 1000");
+    p.jamming_passes = static_cast<std::uint32_t>(*k);
+  }
   if (auto f = t.number("target_fraction")) p.target_fraction = fraction(t, "target_fraction", *f);
   const auto seed = t.count("seed");
   if (!seed) t.fail("seed", "is required: the same scene and seed give the same pack");

@@ -16,6 +16,7 @@ PackOptions pack_options(const Scene& scene) {
   o.initial_temperature = scene.packing.initial_temperature;
   o.growth_rate = scene.packing.growth_rate;
   o.jamming_epsilon = scene.packing.jamming_epsilon;
+  o.jamming_passes = scene.packing.jamming_passes;
   o.seed = scene.packing.seed;
   o.max_events = scene.packing.max_events;
   o.max_wall_seconds = scene.packing.max_wall_seconds;

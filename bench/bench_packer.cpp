@@ -4,7 +4,8 @@
 ///
 /// Cases:
 ///   mono N T0 epsilon [max_seconds]                     monodisperse, periodic cube, nominal phi 0.5
-///   bi N ratio fines_volume T0 epsilon [max_seconds]    bidisperse, periodic cube
+///   bi N ratio fines_volume T0 epsilon [max_seconds [jamming_passes]]
+///                                                       bidisperse, periodic cube
 ///   table1 T0 epsilon max_seconds                       the seed's Table I AP distribution in a cylinder
 ///   replay N T0 events_before events_timed state_file   fixed replay for CPU time per event
 /// max_seconds is a wall-clock cap (default 600).
@@ -120,7 +121,7 @@ int replay(std::size_t n, double t0, std::uint64_t before, std::uint64_t timed, 
 int main(int argc, char** argv) {
   if (argc < 2) {
     std::fprintf(stderr,
-                 "usage: bench_packer mono N T0 eps [seconds] | bi N ratio fines T0 eps [seconds] | table1 T0 eps seconds"
+                 "usage: bench_packer mono N T0 eps [seconds] | bi N ratio fines T0 eps [seconds [passes]] | table1 T0 eps seconds"
                  " | replay N T0 events_before events_timed state_file\n");
     return 2;
   }
@@ -140,7 +141,7 @@ int main(int argc, char** argv) {
     o.jamming_epsilon = arg(4);
     if (argc == 6) o.max_wall_seconds = arg(5);
     label = "monodisperse";
-  } else if (what == "bi" && (argc == 7 || argc == 8)) {
+  } else if (what == "bi" && argc >= 7 && argc <= 9) {
     const auto n = static_cast<std::size_t>(arg(2));
     const double ratio = arg(3), fines = arg(4);
     // Volume fraction of fines f: n_f / n_c = f / (1 - f) * ratio^3.
@@ -151,7 +152,8 @@ int main(int argc, char** argv) {
     o = base_options(d, cube_for(d, 0.5));
     o.initial_temperature = arg(5);
     o.jamming_epsilon = arg(6);
-    if (argc == 8) o.max_wall_seconds = arg(7);
+    if (argc >= 8) o.max_wall_seconds = arg(7);
+    if (argc == 9) o.jamming_passes = static_cast<std::uint32_t>(arg(8));
     label = "bidisperse";
   } else if (what == "table1" && argc == 5) {
     std::vector<double> d;

@@ -11,7 +11,9 @@
 namespace packforge {
 namespace {
 
-constexpr char kMagic[8] = {'P', 'F', 'L', 'S', 'C', 'K', '0', '1'};
+constexpr char kMagic[8] = {'P', 'F', 'L', 'S', 'C', 'K', '0', '2'};
+// The first format: the same fields without slow_passes.
+constexpr char kMagicVersion1[8] = {'P', 'F', 'L', 'S', 'C', 'K', '0', '1'};
 
 std::uint64_t fnv1a(const std::uint8_t* data, std::size_t size) {
   std::uint64_t h = 0xcbf29ce484222325ULL;
@@ -78,6 +80,7 @@ std::vector<std::uint8_t> serialize_checkpoint(const PackCheckpoint& c) {
   w.u64(c.passes);
   w.u64(c.next_pass_at);
   w.f64(c.fraction_at_pass_start);
+  w.u64(c.slow_passes);
   w.u64(c.next_resync_at);
   w.f64(c.wall_seconds);
   w.u64(fnv1a(w.bytes.data(), w.bytes.size()));
@@ -85,7 +88,8 @@ std::vector<std::uint8_t> serialize_checkpoint(const PackCheckpoint& c) {
 }
 
 PackCheckpoint deserialize_checkpoint(std::span<const std::uint8_t> bytes) {
-  if (bytes.size() < 16 || std::memcmp(bytes.data(), kMagic, 8) != 0) {
+  const bool version1 = bytes.size() >= 16 && std::memcmp(bytes.data(), kMagicVersion1, 8) == 0;
+  if (bytes.size() < 16 || (!version1 && std::memcmp(bytes.data(), kMagic, 8) != 0)) {
     throw IoError("packer checkpoint: not a packforge checkpoint (bad magic)");
   }
   const std::size_t body = bytes.size() - 8;
@@ -116,6 +120,7 @@ PackCheckpoint deserialize_checkpoint(std::span<const std::uint8_t> bytes) {
   c.passes = r.u64();
   c.next_pass_at = r.u64();
   c.fraction_at_pass_start = r.f64();
+  c.slow_passes = version1 ? 0 : r.u64();
   c.next_resync_at = r.u64();
   c.wall_seconds = r.f64();
   if (r.remaining() != 0) throw IoError("packer checkpoint: trailing bytes");

@@ -41,18 +41,20 @@ struct PackCheckpoint {
   std::uint64_t passes = 0;              ///< completed passes of N collisions
   std::uint64_t next_pass_at = 0;        ///< collision count that ends the current pass
   double fraction_at_pass_start = 0;     ///< phi_{i-1} of the jamming criterion
+  std::uint64_t slow_passes = 0;         ///< consecutive passes so far that met the criterion
   std::uint64_t next_resync_at = 0;      ///< event count of the next scheduled resynchronisation
   double wall_seconds = 0;               ///< run time spent before this checkpoint
 
   friend bool operator==(const PackCheckpoint&, const PackCheckpoint&) = default;
 };
 
-/// The checkpoint as bytes: an 8-byte magic "PFLSCK01", the fields in little-endian order
+/// The checkpoint as bytes: an 8-byte magic "PFLSCK02", the fields in little-endian order
 /// (IEEE doubles, fixed-width integers), and a 64-bit FNV-1a checksum of everything before it.
 /// Standard library only, so that packer/ needs no HDF5.
 std::vector<std::uint8_t> serialize_checkpoint(const PackCheckpoint& checkpoint);
 
-/// Reads bytes written by serialize_checkpoint.
+/// Reads bytes written by serialize_checkpoint, and those of the first format ("PFLSCK01", without
+/// slow_passes, read as 0) so that a run checkpointed by an older packforge can be resumed.
 /// @throws IoError when the magic, the length or the checksum is wrong
 PackCheckpoint deserialize_checkpoint(std::span<const std::uint8_t> bytes);
 

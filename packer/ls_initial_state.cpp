@@ -49,6 +49,7 @@ void check_pack_options(const PackOptions& o) {
   if (!(std::isfinite(o.jamming_epsilon) && o.jamming_epsilon >= 0)) {
     throw ScenarioError(fmt::format("packing: jamming_epsilon must be >= 0, got {}", o.jamming_epsilon));
   }
+  if (o.jamming_passes < 1) throw ScenarioError("packing: jamming_passes must be at least 1, got 0");
   if (o.target_fraction && !(*o.target_fraction > 0 && *o.target_fraction < 1)) {
     throw ScenarioError(fmt::format("packing: target_fraction must lie in (0, 1), got {}", *o.target_fraction));
   }

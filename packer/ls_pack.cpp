@@ -146,7 +146,8 @@ PackResult Driver::run() {
       if (o_.on_pass) {
         o_.on_pass(make_result_pack(o_, engine_.positions_now(), model_, engine_.growth_scale()));
       }
-      if (o_.jamming_epsilon > 0 && change < o_.jamming_epsilon) {
+      base_.slow_passes = change < o_.jamming_epsilon ? base_.slow_passes + 1 : 0;
+      if (o_.jamming_epsilon > 0 && base_.slow_passes >= o_.jamming_passes) {
         return finish(o_.target_fraction ? "jammed below target fraction" : "jammed", seconds_since(start_));
       }
     }
@@ -184,6 +185,7 @@ PackResult Driver::finish(std::string reason, double seconds) {
     p["growth_rate"] = fmt::format("{}", o_.growth_rate);
   }
   p["jamming_epsilon"] = fmt::format("{}", o_.jamming_epsilon);
+  p["jamming_passes"] = fmt::format("{}", o_.jamming_passes);
   p["target_fraction"] = o_.target_fraction ? fmt::format("{}", *o_.target_fraction) : std::string("none");
   p["events"] = fmt::format("{}", r.events);
   p["collisions"] = fmt::format("{}", r.collisions);

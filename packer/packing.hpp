@@ -59,6 +59,11 @@ struct PackOptions {
   /// Stop when (phi_i - phi_{i-1}) / phi_i < epsilon over a pass of N collisions; 0 disables it
   /// (then a target fraction or a limit must stop the run).
   double jamming_epsilon = 1e-4;
+  /// Stop only when this many consecutive passes each meet the jamming criterion; 1 is the seed's
+  /// rule (section IV). In polydisperse packs a single slow pass can meet it long before the pack
+  /// is jammed (a 6.5:1 bidisperse pack: one pass grew phi by 1.4e-5 at phi 0.729, the passes
+  /// after it by 3e-4 to 5e-4, and the pack went on to 0.75), so several passes guard against it.
+  std::uint32_t jamming_passes = 1;
   std::optional<double> target_fraction;  ///< stop, scaled exactly, at this packing fraction
   std::uint64_t seed = 0;
   std::uint64_t max_events = 0;     ///< 0: no limit
@@ -94,7 +99,7 @@ struct PackResult {
 ///
 /// The result's pack carries the population's species, the binder, generator "packforge-ls", the
 /// seed, and in provenance.parameters: algorithm, initial_temperature or growth_rate,
-/// jamming_epsilon, target_fraction, events, collisions, passes, stop_reason,
+/// jamming_epsilon, jamming_passes, target_fraction, events, collisions, passes, stop_reason,
 /// pseudotemperature, packing_fraction, max_relative_overlap, min_gap. Centres are wrapped into
 /// the domain on periodic axes.
 /// @param progress receives start/update/finish; cancelled() is polled every few thousand events

@@ -34,6 +34,7 @@ TEST(LsCheckpoint, BytesRoundTrip) {
   NullProgress progress;
   pack(o, progress);
   ASSERT_TRUE(first.has_value());
+  first->slow_passes = 2;  // every field must come back, this one too
   const std::vector<std::uint8_t> bytes = serialize_checkpoint(*first);
   EXPECT_EQ(deserialize_checkpoint(bytes), *first);
   std::vector<std::uint8_t> corrupt = bytes;
@@ -57,6 +58,64 @@ TEST(LsCheckpoint, ResumeIsBitIdenticalToTheUninterruptedRun) {
     EXPECT_EQ(resumed.events, whole.events);
     EXPECT_EQ(resumed.passes, whole.passes);
   }
+}
+
+std::uint64_t fnv1a(const std::vector<std::uint8_t>& bytes) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (std::uint8_t b : bytes) {
+    h ^= b;
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+
+TEST(LsCheckpoint, TheFirstFormatIsReadWithNoSlowPasses) {
+  PackOptions o = scene();
+  std::optional<PackCheckpoint> first;
+  o.on_checkpoint = [&](const PackCheckpoint& c) {
+    if (!first) first = c;
+  };
+  NullProgress progress;
+  pack(o, progress);
+  ASSERT_TRUE(first.has_value());
+  first->slow_passes = 0;
+  // The first format ("PFLSCK01") is the second less the slow_passes word, which follows the
+  // magic, 6 words of identity and scale, the positions and velocities (a count word and 3 doubles
+  // each) and 5 words of counters.
+  std::vector<std::uint8_t> v1 = serialize_checkpoint(*first);
+  const std::size_t n = first->positions.size();
+  const std::size_t slot = 8 + 6 * 8 + 2 * (8 + 24 * n) + 5 * 8;
+  v1.erase(v1.begin() + static_cast<std::ptrdiff_t>(slot), v1.begin() + static_cast<std::ptrdiff_t>(slot + 8));
+  v1.resize(v1.size() - 8);
+  v1[7] = '1';
+  const std::uint64_t sum = fnv1a(v1);
+  for (int b = 0; b < 8; ++b) v1.push_back(static_cast<std::uint8_t>(sum >> (8 * b)));
+  EXPECT_EQ(deserialize_checkpoint(v1), *first);
+}
+
+TEST(LsCheckpoint, ResumeKeepsTheCountOfSlowPasses) {
+  // Several passes must meet the criterion in a row, and the run is checkpointed more often than
+  // a pass: some checkpoint falls inside a run of slow passes, and its resumed run must stop at
+  // the same pass as the whole run (with the count lost it would need three more).
+  PackOptions o = scene();
+  o.jamming_epsilon = 1e-2;
+  o.jamming_passes = 4;
+  o.resync_interval = 97;
+  std::vector<PackCheckpoint> taken;
+  o.on_checkpoint = [&](const PackCheckpoint& c) { taken.push_back(c); };
+  NullProgress progress;
+  const PackResult whole = pack(o, progress);
+  ASSERT_EQ(whole.stop_reason, "jammed");
+  o.on_checkpoint = nullptr;
+  std::size_t resumed_inside_a_run = 0;
+  for (const PackCheckpoint& c : taken) {
+    if (c.slow_passes == 0) continue;
+    const PackResult resumed = resume(o, deserialize_checkpoint(serialize_checkpoint(c)), progress);
+    EXPECT_TRUE(resumed.pack == whole.pack) << "from the checkpoint at event " << c.events;
+    EXPECT_EQ(resumed.passes, whole.passes);
+    if (++resumed_inside_a_run == 3) break;
+  }
+  EXPECT_GT(resumed_inside_a_run, 0u);
 }
 
 TEST(LsCheckpoint, ResumeRejectsAnotherScene) {

@@ -136,7 +136,8 @@ TEST(LsPack, ResultCarriesSpeciesProvenanceAndWrappedCentres) {
   EXPECT_EQ(r.pack.species_index, o.population.species_index);
   EXPECT_EQ(r.pack.provenance.generator, "packforge-ls");
   EXPECT_EQ(r.pack.provenance.seed, 99u);
-  for (const char* key : {"algorithm", "initial_temperature", "jamming_epsilon", "target_fraction", "events", "passes",
+  for (const char* key : {"algorithm", "initial_temperature", "jamming_epsilon", "jamming_passes", "target_fraction",
+                          "events", "passes",
                           "stop_reason", "pseudotemperature", "max_relative_overlap", "min_gap"}) {
     EXPECT_TRUE(r.pack.provenance.parameters.count(key)) << key;
   }
@@ -159,6 +160,51 @@ TEST(LsPack, RejectsBadOptions) {
   o.initial_temperature = 1;
   o.target_fraction = 1.5;
   EXPECT_THROW(pack(o, progress), ScenarioError);
+  o.target_fraction.reset();
+  o.jamming_passes = 0;
+  EXPECT_THROW(pack(o, progress), ScenarioError);
+}
+
+/// The packing fraction at the end of each pass of a run of @p o, and its result.
+std::pair<std::vector<double>, PackResult> fractions_per_pass(PackOptions o) {
+  std::vector<double> phi;
+  o.on_pass = [&](const Pack& p) { phi.push_back(packing_fraction(p)); };
+  NullProgress progress;
+  PackResult r = pack(o, progress);
+  return {phi, std::move(r)};
+}
+
+/// The pass (1-based) at which k consecutive passes first have (phi_i - phi_{i-1}) / phi_i < eps
+/// (phi_0 = 0), or 0 when none does.
+std::size_t first_run_of_slow_passes(const std::vector<double>& phi, double eps, std::size_t k) {
+  std::size_t run = 0;
+  for (std::size_t i = 0; i < phi.size(); ++i) {
+    const double before = i == 0 ? 0.0 : phi[i - 1];
+    run = (phi[i] - before) / phi[i] < eps ? run + 1 : 0;
+    if (run == k) return i + 1;
+  }
+  return 0;
+}
+
+TEST(LsPack, JammingNeedsTheGivenNumberOfConsecutiveSlowPasses) {
+  // Seed section IV's criterion per pass (jamming_passes 1) and over 3 consecutive passes: each
+  // run stops at the first pass where its rule holds, and the two runs share their passes until
+  // the first stops (the criterion does not change the dynamics).
+  PackOptions o = test::make_options(Box::periodic, test::bidisperse(20, 200, 3.0));
+  o.initial_temperature = 1;
+  o.jamming_epsilon = 2e-3;
+  const auto [one, r1] = fractions_per_pass(o);
+  o.jamming_passes = 3;
+  const auto [three, r3] = fractions_per_pass(o);
+  ASSERT_EQ(r1.stop_reason, "jammed");
+  ASSERT_EQ(r3.stop_reason, "jammed");
+  EXPECT_EQ(r1.passes, first_run_of_slow_passes(one, o.jamming_epsilon, 1));
+  EXPECT_EQ(r3.passes, first_run_of_slow_passes(three, o.jamming_epsilon, 3));
+  EXPECT_GE(r3.passes, r1.passes + 2);
+  ASSERT_EQ(one.size(), r1.passes);
+  for (std::size_t i = 0; i < one.size(); ++i) EXPECT_EQ(one[i], three[i]) << "pass " << i + 1;
+  EXPECT_GT(r3.packing_fraction, r1.packing_fraction);
+  EXPECT_EQ(r3.pack.provenance.parameters.at("jamming_passes"), "3");
 }
 
 TEST(LsPack, EventLimitStopsTheRun) {

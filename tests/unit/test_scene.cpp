@@ -96,6 +96,7 @@ count = 10
 algorithm = "a"
 growth_rate = 0.2
 jamming_epsilon = 1e-6
+jamming_passes = 3
 target_fraction = 0.55
 seed = 1
 [stats]
@@ -118,6 +119,7 @@ shielding = true
   EXPECT_EQ(s.packing.algorithm, GrowthAlgorithm::a);
   EXPECT_EQ(s.packing.growth_rate, 0.2);
   EXPECT_EQ(*pack_options(s).target_fraction, 0.55);
+  EXPECT_EQ(pack_options(s).jamming_passes, 3u);
   ASSERT_TRUE(s.stats && s.voxels && s.mesh && s.agglomeration);
   EXPECT_EQ(s.stats->contact_x, (std::vector<double>{1.01, 1.1}));
   EXPECT_EQ(s.mesh->backend, "cgal");
@@ -188,6 +190,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadScene{"ZeroCheckpointInterval",
                  "[scene]\nunit = \"um\"\n[domain]\nkind = \"rigid_box\"\nsize = [1, 1, 1]\n[packing]\nseed = 1\ncheckpoint_interval = 0\n",
                  "scene.toml:8: [packing] checkpoint_interval: must be positive, got 0"},
+        BadScene{"ZeroJammingPasses",
+                 "[scene]\nunit = \"um\"\n[domain]\nkind = \"rigid_box\"\nsize = [1, 1, 1]\n[packing]\nseed = 1\njamming_passes = 0\n",
+                 "scene.toml:8: [packing] jamming_passes: must be a whole number of passes from 1 to 1000"},
         BadScene{"NegativeSeed",
                  "[scene]\nunit = \"um\"\n[domain]\nkind = \"rigid_box\"\nsize = [1, 1, 1]\n[packing]\nseed = -5\n",
                  "scene.toml:7: [packing] seed: must not be negative"},
