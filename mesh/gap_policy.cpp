@@ -236,11 +236,12 @@ GapDecision apply_gap_policy(const Pack& pack, const MeshOptions& options) {
   }
   // The shrink may have taken a crossing sphere back into a band: nudge again at the meshed radii.
   // The gap is known now, and a move may close a pair's gap down to it (not below), which frees
-  // spheres that the first pass, bound to the largest gap, left stuck.
-  // A sphere the shrink then takes back into a band is nudged again (a few rounds).
+  // spheres that the first pass, bound to the largest gap, left stuck. Under merge the pairs below
+  // g_cap are joined, so there a move keeps g_cap (it would otherwise add necks the budget did not
+  // see). A sphere the shrink then takes back into a band is nudged again (a few rounds).
   for (int round = 0; round < 3; ++round) {
     const std::size_t moved_before = out.nudged;
-    nudge_from(o.radii, g);
+    nudge_from(o.radii, merging ? g_cap : g);
     o = apply(g, fraction);
     if (out.nudged == moved_before) break;
   }
