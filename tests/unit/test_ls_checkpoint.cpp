@@ -82,11 +82,13 @@ TEST(LsCheckpoint, TheFirstFormatIsReadWithNoSlowPasses) {
   // The first format ("PFLSCK01") is the second less the slow_passes word, which follows the
   // magic, 6 words of identity and scale, the positions and velocities (a count word and 3 doubles
   // each) and 5 words of counters.
-  std::vector<std::uint8_t> v1 = serialize_checkpoint(*first);
+  const std::vector<std::uint8_t> v2 = serialize_checkpoint(*first);
   const std::size_t n = first->positions.size();
-  const std::size_t slot = 8 + 6 * 8 + 2 * (8 + 24 * n) + 5 * 8;
-  v1.erase(v1.begin() + static_cast<std::ptrdiff_t>(slot), v1.begin() + static_cast<std::ptrdiff_t>(slot + 8));
-  v1.resize(v1.size() - 8);
+  const auto slot = static_cast<std::ptrdiff_t>(8 + 6 * 8 + 2 * (8 + 24 * n) + 5 * 8);
+  ASSERT_GT(v2.size(), static_cast<std::size_t>(slot) + 16);
+  // Everything before the slot, then everything after it except the old checksum.
+  std::vector<std::uint8_t> v1(v2.begin(), v2.begin() + slot);
+  v1.insert(v1.end(), v2.begin() + slot + 8, v2.end() - 8);
   v1[7] = '1';
   const std::uint64_t sum = fnv1a(v1);
   for (int b = 0; b < 8; ++b) v1.push_back(static_cast<std::uint8_t>(sum >> (8 * b)));
