@@ -38,6 +38,14 @@ int command_check(const std::filesystem::path& scene_file) {
     stages += fmt::format("{}{}{}", stages.empty() ? "" : ", ", stage_name(s), stage_available(s) ? "" : " (not in this build)");
   }
   fmt::print("stages      {}\n", stages);
+  if (scene.mesh) {
+    const MeshSection& m = *scene.mesh;
+    fmt::print("mesh        {}, element size {:g} {}, gap policy {} (min gap {}), cutoff {}, formats {}\n", m.backend,
+               m.element_size, unit, m.gap_policy,
+               m.min_gap ? fmt::format("{:g} {}", *m.min_gap, unit) : std::string("from the element size"),
+               m.cutoff_diameter ? fmt::format("{:g} {}", *m.cutoff_diameter, unit) : std::string("none"),
+               fmt::join(m.formats, ", "));
+  }
   fmt::print("output      {}\n", scene.output_folder.string());
   return 0;
 }

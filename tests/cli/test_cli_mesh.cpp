@@ -67,6 +67,10 @@ TEST(MeshCommand, TheSceneAcceptsTheMergePolicy) {
   const auto o = run_packforge("check " + scene.string());
   EXPECT_EQ(o.exit_code, 0) << o.output;
   EXPECT_NE(o.output.find("stages      pack, mesh"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("mesh        gmsh, element size 10 um, gap policy merge (min gap from the element size), "
+                          "cutoff none, formats msh41"),
+            std::string::npos)
+      << o.output;
 }
 
 }  // namespace
