@@ -25,14 +25,20 @@ PackOptions scene() {
   return o;
 }
 
-TEST(LsCheckpoint, BytesRoundTrip) {
-  PackOptions o = scene();
+/// The first checkpoint of a run of @p o, if it took one.
+std::optional<PackCheckpoint> first_checkpoint(PackOptions o) {
   std::optional<PackCheckpoint> first;
   o.on_checkpoint = [&](const PackCheckpoint& c) {
     if (!first) first = c;
   };
   NullProgress progress;
   pack(o, progress);
+  return first;
+}
+
+TEST(LsCheckpoint, BytesRoundTrip) {
+  PackOptions o = scene();
+  std::optional<PackCheckpoint> first = first_checkpoint(o);
   ASSERT_TRUE(first.has_value());
   first->slow_passes = 2;  // every field must come back, this one too
   const std::vector<std::uint8_t> bytes = serialize_checkpoint(*first);
@@ -71,12 +77,7 @@ std::uint64_t fnv1a(const std::vector<std::uint8_t>& bytes) {
 
 TEST(LsCheckpoint, TheFirstFormatIsReadWithNoSlowPasses) {
   PackOptions o = scene();
-  std::optional<PackCheckpoint> first;
-  o.on_checkpoint = [&](const PackCheckpoint& c) {
-    if (!first) first = c;
-  };
-  NullProgress progress;
-  pack(o, progress);
+  std::optional<PackCheckpoint> first = first_checkpoint(o);
   ASSERT_TRUE(first.has_value());
   first->slow_passes = 0;
   // The first format ("PFLSCK01") is the second less the slow_passes word, which follows the
@@ -122,14 +123,10 @@ TEST(LsCheckpoint, ResumeKeepsTheCountOfSlowPasses) {
 
 TEST(LsCheckpoint, ResumeRejectsAnotherScene) {
   PackOptions o = scene();
-  std::optional<PackCheckpoint> first;
-  o.on_checkpoint = [&](const PackCheckpoint& c) {
-    if (!first) first = c;
-  };
-  NullProgress progress;
-  pack(o, progress);
+  std::optional<PackCheckpoint> first = first_checkpoint(o);
   ASSERT_TRUE(first.has_value());
   o.seed += 1;
+  NullProgress progress;
   EXPECT_THROW(resume(o, *first, progress), ScenarioError);
 }
 
