@@ -32,6 +32,20 @@ double neck_volume_by_quadrature(double ri, double rj, double d, double a) {
   return v;
 }
 
+/// Every tetrahedron face (sorted node triple) and the particle tags (-1: binder) of the
+/// tetrahedra that share it.
+std::map<std::array<std::uint32_t, 3>, std::set<std::int32_t>> particles_per_face(const TetMesh& mesh) {
+  std::map<std::array<std::uint32_t, 3>, std::set<std::int32_t>> faces;
+  static constexpr int local[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
+  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
+    for (const auto& l : local) {
+      std::array<std::uint32_t, 3> key{mesh.tets[t][l[0]], mesh.tets[t][l[1]], mesh.tets[t][l[2]]};
+      std::sort(key.begin(), key.end());
+      faces[key].insert(mesh.tet_particle[t]);
+    }
+  return faces;
+}
+
 TEST(GapMerge, NeckVolumeMatchesQuadrature) {
   for (const auto& [ri, rj, gap, a] : std::vector<std::array<double, 4>>{
            {1.0, 1.0, 0.0, 0.3}, {1.0, 0.6, 1e-6, 0.18}, {2.0, 0.5, 0.05, 0.25}, {1.0, 1.0, 0.0, 0.6}}) {
@@ -184,14 +198,7 @@ TEST_P(TouchingPair, MeshesIntoOneBodyWithTheNeckVolume) {
   // One material: no contact interface, only the sides and the binder interface; and the two
   // particles' tetrahedra do touch (one body, conformal across the cap).
   EXPECT_EQ(triangle_tags(mesh), (std::vector<std::int32_t>{1, 2, 3, 4, 5, 6, kInterfaceTagBase + 1}));
-  std::map<std::array<std::uint32_t, 3>, std::set<std::int32_t>> faces;
-  static constexpr int local[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
-  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
-    for (const auto& l : local) {
-      std::array<std::uint32_t, 3> key{mesh.tets[t][l[0]], mesh.tets[t][l[1]], mesh.tets[t][l[2]]};
-      std::sort(key.begin(), key.end());
-      faces[key].insert(mesh.tet_particle[t]);
-    }
+  const auto faces = particles_per_face(mesh);
   std::size_t shared = 0;
   for (const auto& [key, particles] : faces) shared += particles == std::set<std::int32_t>{0, 1} ? 1 : 0;
   EXPECT_GT(shared, 10u);
@@ -244,14 +251,7 @@ TEST_P(ApAlContact, HasTheContactInterfaceOfTheNeck) {
     for (auto k : v) EXPECT_NEAR(norm(mesh.nodes[k] - Vec3{3.8, 2, 2}), r, 1e-3);
   }
   std::size_t between = 0;
-  std::map<std::array<std::uint32_t, 3>, std::set<std::int32_t>> faces;
-  static constexpr int local[4][3] = {{1, 2, 3}, {0, 2, 3}, {0, 1, 3}, {0, 1, 2}};
-  for (std::size_t t = 0; t < mesh.tets.size(); ++t)
-    for (const auto& l : local) {
-      std::array<std::uint32_t, 3> key{mesh.tets[t][l[0]], mesh.tets[t][l[1]], mesh.tets[t][l[2]]};
-      std::sort(key.begin(), key.end());
-      faces[key].insert(mesh.tet_particle[t]);
-    }
+  const auto faces = particles_per_face(mesh);
   for (const auto& [key, particles] : faces) between += particles == std::set<std::int32_t>{0, 1} ? 1 : 0;
   EXPECT_EQ(between, count);
   // AP holds the neck: its exact volume is the sphere and the neck.
