@@ -85,9 +85,10 @@ int main(int argc, char** argv) {
     progress.cpu_at[1.0] = cpu_seconds();
     progress.cpu_at[0.0] = cpu_before;
     // Stages, by the fractions the gmsh backend and mesh_pack report (mesh/gmsh_backend.cpp).
-    const double stage_geometry = progress.between(0.0, 0.15), stage_surface = progress.between(0.15, 0.3),
-                 stage_convex = progress.between(0.3, 0.35), stage_volume = progress.between(0.4, 0.9),
-                 stage_copy = progress.between(0.9, 0.95), stage_slivers = progress.between(0.95, 1.0);
+    // The convex patches come after the copy-out (they are flipped in the tetrahedral mesh).
+    const double stage_geometry = progress.between(0.0, 0.15), stage_surface = progress.between(0.15, 0.4),
+                 stage_volume = progress.between(0.4, 0.9), stage_copy = progress.between(0.9, 0.93),
+                 stage_convex = progress.between(0.93, 0.95), stage_slivers = progress.between(0.95, 1.0);
     const mesh::FlipReport& slivers = r.flips;
     std::printf("# CPU by stage (s): gap policy + geometry + periodic %.1f, surfaces %.1f, convex patches %.1f, volumes %.1f, "
                 "copy-out %.1f, slivers + quality %.1f\n",

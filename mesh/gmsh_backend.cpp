@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 /// @file The gmsh backend: the pack's OpenCASCADE model (gmsh_geometry.hpp), boundary and interface
-/// tags, periodic faces, size fields in thin gaps, convex particle surfaces, and the copy-out into
-/// TetMesh.
+/// tags, periodic faces, size fields in thin gaps, the copy-out into TetMesh, and convex particle
+/// surfaces.
 #include "mesh/gmsh_backend.hpp"
 
 #include <gmsh.h>
@@ -15,7 +15,7 @@
 #include "packer/errors.hpp"
 #include "mesh/gap_sizing.hpp"
 #include "mesh/gmsh_geometry.hpp"
-#include "mesh/sphere_surface_flips.hpp"
+#include "mesh/tet_flips.hpp"
 
 namespace packforge::mesh::detail {
 namespace {
@@ -79,64 +79,6 @@ std::int32_t classify_side(const BoundingBox& b, const Domain& domain, double to
   }
   verify(domain.kind() == DomainKind::cylinder, "a boundary surface of a box lies on one of its faces");
   return static_cast<std::int32_t>(Side::cylinder_wall);
-}
-
-// Makes the surface mesh of every particle interface convex (sphere_surface_flips.hpp): a
-// reflex surface edge leaves a sliver with four surface vertices in the binder. gmsh 4.8 has no
-// call to replace elements, so a changed surface is cleared and its nodes and triangles re-added
-// (allowed while the volumes have no mesh). Returns the number of flips.
-std::size_t convexify_particle_surfaces(const std::map<int, Piece>& surface_piece) {
-  std::vector<std::size_t> all_tags;
-  std::vector<double> all_coords, unused;
-  gmsh::model::mesh::getNodes(all_tags, all_coords, unused, -1, -1, true, false);
-  std::unordered_map<std::size_t, std::size_t> position;
-  position.reserve(all_tags.size());
-  for (std::size_t k = 0; k < all_tags.size(); ++k) position.emplace(all_tags[k], k);
-  std::size_t flips = 0;
-  for (const auto& [surface, piece] : surface_piece) {
-    std::vector<std::size_t> elements, element_nodes;
-    gmsh::model::mesh::getElementsByType(2, elements, element_nodes, surface);
-    if (elements.empty()) continue;
-    std::unordered_map<std::size_t, std::uint32_t> local;
-    std::vector<std::size_t> global;
-    std::vector<Vec3> nodes;
-    std::vector<std::array<std::uint32_t, 3>> triangles(elements.size());
-    for (std::size_t k = 0; k < element_nodes.size(); ++k) {
-      auto [it, inserted] = local.emplace(element_nodes[k], static_cast<std::uint32_t>(nodes.size()));
-      if (inserted) {
-        const std::size_t p = position.at(element_nodes[k]);
-        nodes.push_back({all_coords[3 * p], all_coords[3 * p + 1], all_coords[3 * p + 2]});
-        global.push_back(element_nodes[k]);
-      }
-      triangles[k / 3][k % 3] = it->second;
-    }
-    // gmsh orients a surface's triangles consistently; remember whether they point inward.
-    std::size_t inward = 0;
-    for (auto& t : triangles) {
-      const Vec3 u = nodes[t[1]] - nodes[t[0]], v = nodes[t[2]] - nodes[t[0]];
-      const Vec3 n{u.y * v.z - u.z * v.y, u.z * v.x - u.x * v.z, u.x * v.y - u.y * v.x};
-      if (dot(n, nodes[t[0]] - piece.centre) < 0) {
-        std::swap(t[1], t[2]);
-        ++inward;
-      }
-    }
-    const std::size_t made = make_sphere_patch_convex(nodes, triangles, piece.centre);
-    if (made == 0) continue;
-    flips += made;
-    std::vector<std::size_t> own_tags;
-    std::vector<double> own_coords, own_parametric;
-    gmsh::model::mesh::getNodes(own_tags, own_coords, own_parametric, 2, surface, false, true);
-    std::vector<std::size_t> new_nodes;
-    new_nodes.reserve(element_nodes.size());
-    for (auto t : triangles) {
-      if (2 * inward > triangles.size()) std::swap(t[1], t[2]);
-      for (auto k : t) new_nodes.push_back(global[k]);
-    }
-    gmsh::model::mesh::clear({{2, surface}});
-    gmsh::model::mesh::addNodes(2, surface, own_tags, own_coords, own_parametric);
-    gmsh::model::mesh::addElementsByType(surface, 2, elements, new_nodes);
-  }
-  return flips;
 }
 
 TetMesh run(const Pack& pack, const GapDecision& decision, const MeshOptions& options, Progress& progress) {
@@ -234,17 +176,6 @@ TetMesh run(const Pack& pack, const GapDecision& decision, const MeshOptions& op
   progress.update(0.15, "meshing surfaces");
   gmsh::model::mesh::generate(2);
   check_cancel(progress);
-  progress.update(0.3, "making the particle surfaces convex");
-  // Only sphere patches facing the binder (not merged necks' cylinder walls, nor contact caps,
-  // which lie on the other particle's sphere).
-  std::map<int, Piece> sphere_patches;
-  for (const auto& [surface, piece] : surface_piece) {
-    std::string type;
-    gmsh::model::getType(2, surface, type);
-    if (!is_contact_tag(surface_tag.at(surface)) && type == "Sphere") sphere_patches.emplace(surface, piece);
-  }
-  const std::size_t flips = convexify_particle_surfaces(sphere_patches);
-  progress.update(0.35, std::to_string(flips) + " reflex surface edges flipped");
   progress.update(0.4, "meshing volumes");
   gmsh::model::mesh::generate(3);
   check_cancel(progress);
@@ -284,11 +215,24 @@ TetMesh run(const Pack& pack, const GapDecision& decision, const MeshOptions& op
     }
   }
   if (mesh.tets.empty()) throw GeometryError("gmsh backend: the volume mesh is empty (gmsh failed to mesh the pack)");
+  // The sphere patches facing the binder (not merged necks' cylinder walls, nor contact caps,
+  // which lie on the other particle's sphere) are made convex once the mesh is out.
+  std::vector<std::int32_t> triangle_patch;
+  std::vector<Vec3> patch_centre;
   for (const auto& [surface, tag] : surface_tag) {
     std::vector<std::size_t> elements, nodes;
     gmsh::model::mesh::getElementsByType(2, elements, nodes, surface);
     const bool interface = is_interface_tag(tag);
     const Piece piece = interface ? surface_piece[surface] : Piece{};
+    std::int32_t patch = -1;
+    if (interface && !is_contact_tag(tag)) {
+      std::string type;
+      gmsh::model::getType(2, surface, type);
+      if (type == "Sphere") {
+        patch = static_cast<std::int32_t>(patch_centre.size());
+        patch_centre.push_back(piece.centre);
+      }
+    }
     for (std::size_t e = 0; e < elements.size(); ++e) {
       std::array<std::uint32_t, 3> f{index_of(nodes[3 * e]), index_of(nodes[3 * e + 1]), index_of(nodes[3 * e + 2])};
       const Vec3 &p0 = mesh.nodes[f[0]], &p1 = mesh.nodes[f[1]], &p2 = mesh.nodes[f[2]];
@@ -310,8 +254,15 @@ TetMesh run(const Pack& pack, const GapDecision& decision, const MeshOptions& op
       mesh.triangles.push_back(f);
       mesh.triangle_tag.push_back(tag);
       mesh.triangle_particle.push_back(interface ? piece.particle : -1);
+      triangle_patch.push_back(patch);
     }
   }
+  // A reflex edge of a sphere patch leaves a sliver with four surface nodes in the binder, which
+  // no optimiser can move; the flips are made in the finished mesh (tet_flips.hpp says why).
+  progress.update(0.93, "making the particle surfaces convex");
+  const ConvexPatchReport convex = make_sphere_patches_convex(mesh, triangle_patch, patch_centre);
+  progress.update(0.94, std::to_string(convex.flips) + " reflex surface edges flipped, " +
+                            std::to_string(convex.reflex_after) + " left of " + std::to_string(convex.reflex_before));
   return mesh;
 }
 

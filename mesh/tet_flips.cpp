@@ -10,10 +10,13 @@
 #include <functional>
 #include <numbers>
 #include <optional>
+#include <unordered_map>
 #include <unordered_set>
 #include <vector>
 
 #include "mesh/mesh_quality.hpp"
+#include "mesh/sphere_surface_flips.hpp"
+#include "packer/errors.hpp"
 
 namespace packforge::mesh {
 namespace {
@@ -41,6 +44,8 @@ struct FaceHash {
 // The ring of an edge holds at most this many tetrahedra for removal: larger rings rarely have a
 // better triangulation (Shewchuk 2002, Sec. 3) and the dynamic program is cubic in it.
 constexpr int kLargestRing = 7;
+// A ring polygon (a closed ring's, or a half ring's on one side of a surface) has at most this many nodes.
+constexpr int kLargestPolygon = 8;
 // The cavity of a new node holds at most this many tetrahedra.
 constexpr std::size_t kLargestCavity = 48;
 
@@ -79,6 +84,8 @@ class Improver {
     double quality = -1;  // smallest dihedral angle after, radians
     std::vector<std::uint32_t> removed;
     std::vector<Tet> added;  // kNewNode stands for new_node
+    // (material, particle) of each added tetrahedron; empty: the region of the removed ones.
+    std::vector<std::array<std::int32_t, 2>> added_region;
     bool edge_removal = false;
     std::optional<Vec3> new_node;
   };
@@ -108,14 +115,17 @@ class Improver {
       node_tets_.emplace_back();
       for (Tet& n : flip.added) std::replace(n.begin(), n.end(), kNewNode, index);
     }
-    const std::int32_t material = mesh_.tet_material[flip.removed.front()];
-    const std::int32_t particle = mesh_.tet_particle[flip.removed.front()];
+    if (flip.added_region.empty()) {
+      flip.added_region.assign(flip.added.size(), {mesh_.tet_material[flip.removed.front()], mesh_.tet_particle[flip.removed.front()]});
+    }
     for (auto t : flip.removed) {
       alive_[t] = 0;
       for (auto v : mesh_.tets[t]) std::erase(node_tets_[v], t);
       free_.push_back(t);
     }
-    for (const Tet& n : flip.added) {
+    for (std::size_t k = 0; k < flip.added.size(); ++k) {
+      const Tet& n = flip.added[k];
+      const auto [material, particle] = flip.added_region[k];
       std::uint32_t t;
       if (!free_.empty()) {
         t = free_.back();
@@ -262,8 +272,13 @@ class Improver {
     return -1;
   }
   // Whether every triangle and triangle edge of the tetrahedra a flip removes is still an edge or
-  // a face of those it adds.
-  bool keeps_constraints(const Flip& flip) const {
+  // a face of those it adds (but the dropped ones, which a surface flip replaces).
+  bool keeps_constraints(const Flip& flip, const std::vector<std::uint64_t>& dropped_edges = {},
+                         const std::vector<std::array<std::uint32_t, 3>>& dropped_faces = {}) const {
+    auto dropped_edge = [&](std::uint64_t e) { return std::find(dropped_edges.begin(), dropped_edges.end(), e) != dropped_edges.end(); };
+    auto dropped_face = [&](const std::array<std::uint32_t, 3>& f) {
+      return std::find(dropped_faces.begin(), dropped_faces.end(), f) != dropped_faces.end();
+    };
     std::unordered_set<std::uint64_t> edges;
     std::unordered_set<std::array<std::uint32_t, 3>, FaceHash> faces;
     for (const Tet& n : flip.added) {
@@ -276,10 +291,11 @@ class Improver {
       const Tet& v = mesh_.tets[t];
       for (int i = 0; i < 4; ++i) {
         for (int j = i + 1; j < 4; ++j) {
-          if (constrained_.count(edge_key(v[i], v[j])) && !edges.count(edge_key(v[i], v[j]))) return false;
+          const std::uint64_t e = edge_key(v[i], v[j]);
+          if (constrained_.count(e) && !edges.count(e) && !dropped_edge(e)) return false;
         }
         const auto f = face_key(v[(i + 1) % 4], v[(i + 2) % 4], v[(i + 3) % 4]);
-        if (constrained_faces_.count(f) && !faces.count(f)) return false;
+        if (constrained_faces_.count(f) && !faces.count(f) && !dropped_face(f)) return false;
       }
     }
     return true;
@@ -371,6 +387,36 @@ class Improver {
     }
     double before = std::numbers::pi;
     for (auto t : ring) before = std::min(before, quality(t));
+    const RingTriangulation best = triangulate_ring(a, b, p);
+    if (best.quality <= before + 1e-9) return out;
+    out.quality = best.quality;
+    out.added = best.tets;
+    out.removed = ring;
+    out.edge_removal = true;
+    return out;
+  }
+
+  /// A triangulation of a ring polygon around an edge: the smallest dihedral angle of its
+  /// tetrahedra (radians, -1 when there is none) and the tetrahedra.
+  struct RingTriangulation {
+    double quality = -1;
+    std::vector<Tet> tets;
+  };
+
+  // The triangulation of the polygon p_0 .. p_{n-1} (2 <= n <= kLargestPolygon) round edge
+  // (a, b) that maximizes the smallest angle of the tetrahedra (a, x, y, z) and (b, x, y, z) over
+  // its triangles (x, y, z), by dynamic programming (Shewchuk 2002, Sec. 3); the tetrahedra
+  // (a, b, p_i, p_{i+1}) are the ring's. A diagonal (p_x, p_z) that is an edge elsewhere already
+  // makes it fail; the chord (p_0, p_{n-1}) is the caller's (a ring edge when the ring is closed,
+  // the new surface edge when it is a half ring).
+  RingTriangulation triangulate_ring(std::uint32_t a, std::uint32_t b, const std::vector<std::uint32_t>& p) const {
+    RingTriangulation out;
+    const int n = static_cast<int>(p.size());
+    if (n < 2 || n > kLargestPolygon) return out;
+    if (n == 2) {
+      out.quality = std::numbers::pi;
+      return out;
+    }
     // The orientation of (a, x, y, z) for ring positions x < y < z has the sign tau of (a, b, p_0, p_1).
     const Vec3 &pa = mesh_.nodes[a], &pb = mesh_.nodes[b];
     const bool tau = dot(pb - pa, cross(mesh_.nodes[p[0]] - pa, mesh_.nodes[p[1]] - pa)) > 0;
@@ -380,8 +426,8 @@ class Improver {
       return std::array<Tet, 2>{ta, tb};
     };
     // q[x][z]: the best smallest angle over triangulations of the sub-polygon p_x .. p_z.
-    double q[kLargestRing][kLargestRing];
-    int choice[kLargestRing][kLargestRing];
+    double q[kLargestPolygon][kLargestPolygon];
+    int choice[kLargestPolygon][kLargestPolygon];
     for (int x = 0; x + 1 < n; ++x) q[x][x + 1] = std::numbers::pi;
     for (int span = 2; span < n; ++span)
       for (int x = 0; x + span < n; ++x) {
@@ -399,7 +445,7 @@ class Improver {
           }
         }
       }
-    if (q[0][n - 1] <= before + 1e-9) return out;
+    if (q[0][n - 1] < 0) return out;
     // New edges (p_x, p_z) must not exist elsewhere already (the ring would not be a ball).
     std::vector<std::array<int, 2>> todo{{0, n - 1}};
     while (!todo.empty()) {
@@ -407,18 +453,213 @@ class Improver {
       todo.pop_back();
       if (z - x < 2) continue;
       const int y = choice[x][z];
-      if (z - x >= 2 && !(x == 0 && z == n - 1) && has_edge(p[x], p[z])) return Flip{};
+      if (!(x == 0 && z == n - 1) && has_edge(p[x], p[z])) return RingTriangulation{};
       const auto pair = pair_of(x, y, z);
-      out.added.push_back(pair[0]);
-      out.added.push_back(pair[1]);
+      out.tets.push_back(pair[0]);
+      out.tets.push_back(pair[1]);
       todo.push_back({x, y});
       todo.push_back({y, z});
     }
     out.quality = q[0][n - 1];
-    out.removed = ring;
-    out.edge_removal = true;
     return out;
   }
+
+  // The two nodes of ring tetrahedron t other than a and b.
+  std::array<std::uint32_t, 2> others_of(std::uint32_t t, std::uint32_t a, std::uint32_t b) const {
+    std::array<std::uint32_t, 2> o{};
+    int k = 0;
+    for (auto x : mesh_.tets[t]) if (x != a && x != b && k < 2) o[k++] = x;
+    return o;
+  }
+
+  // The ring polygon from -> .. -> to of the tetrahedra round edge (a, b) on one side of a
+  // surface: each joins two consecutive polygon nodes; empty unless they form one chain.
+  std::vector<std::uint32_t> half_ring(std::uint32_t a, std::uint32_t b, const std::vector<std::uint32_t>& tets,
+                                       std::uint32_t from, std::uint32_t to) const {
+    std::vector<std::uint32_t> p{from};
+    std::vector<char> used(tets.size(), 0);
+    while (p.back() != to) {
+      if (p.size() > tets.size()) return {};
+      bool found = false;
+      for (std::size_t k = 0; k < tets.size() && !found; ++k) {
+        if (used[k]) continue;
+        const auto o = others_of(tets[k], a, b);
+        if (o[0] == p.back() || o[1] == p.back()) {
+          p.push_back(o[0] == p.back() ? o[1] : o[0]);
+          used[k] = 1;
+          found = true;
+        }
+      }
+      if (!found) return {};
+    }
+    if (p.size() != tets.size() + 1) return {};
+    return p;
+  }
+
+  static double six_volume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+    return dot(b - a, cross(c - a, d - a));
+  }
+  double six_volume(const Tet& t) const {
+    return six_volume(mesh_.nodes[t[0]], mesh_.nodes[t[1]], mesh_.nodes[t[2]], mesh_.nodes[t[3]]);
+  }
+
+ public:
+  /// The flip of surface edge (a, b) between the triangles (a, b, c) and (b, a, d) of region
+  /// (material, particle), outward normals, d outside the plane of (a, b, c): the triangles become
+  /// (a, d, c) and (d, b, c), and the tetrahedron (a, b, c, d) passes from the outer region to the
+  /// inner one. Both half rings of tetrahedra round (a, b) are replaced by the best triangulations of
+  /// their ring polygons c .. d (the edge removal of an open ring), so that (a, b) is gone and no
+  /// sliver (a, b, c, d) is made. Quality -1 when a side has no valid triangulation, the new edge
+  /// (c, d) is an edge of the inner region already, or the volumes of the two regions would not
+  /// change by exactly that of (a, b, c, d).
+  Flip flip_surface_edge(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d, std::int32_t material,
+                         std::int32_t particle) const {
+    Flip out;
+    std::vector<std::uint32_t> inner, outer;
+    for (auto t : node_tets_[a]) {
+      const Tet& v = mesh_.tets[t];
+      if (std::find(v.begin(), v.end(), b) == v.end()) continue;
+      (mesh_.tet_material[t] == material && mesh_.tet_particle[t] == particle ? inner : outer).push_back(t);
+    }
+    if (inner.empty() || outer.empty()) return out;
+    for (auto t : outer) if (!same_region(t, outer.front())) return out;
+    // (c, d) may be an edge already, of the fold (a, b, c, d) and of outer tetrahedra round it,
+    // where it stays (it becomes a surface edge); an inner one would join the particle across the fold.
+    for (auto t : node_tets_[c]) {
+      const Tet& v = mesh_.tets[t];
+      if (std::find(v.begin(), v.end(), d) != v.end() && !same_region(t, outer.front())) return out;
+    }
+    const auto p_in = half_ring(a, b, inner, c, d), p_out = half_ring(a, b, outer, c, d);
+    if (p_in.size() < 3 || p_out.size() < 2) return out;
+    const RingTriangulation t_in = triangulate_ring(a, b, p_in), t_out = triangulate_ring(a, b, p_out);
+    if (t_in.quality <= 0 || t_out.quality <= 0) return out;
+    // The tetrahedra must tile the two sides again: the inner side grows by (a, b, c, d), the outer
+    // one shrinks by it (a triangulation of a non-convex ring polygon can be valid tetrahedron by
+    // tetrahedron and still overlap).
+    double v_in = 0, v_out = 0, n_in = 0, n_out = 0;
+    for (auto t : inner) v_in += six_volume(mesh_.tets[t]);
+    for (auto t : outer) v_out += six_volume(mesh_.tets[t]);
+    for (const Tet& t : t_in.tets) n_in += six_volume(t);
+    for (const Tet& t : t_out.tets) n_out += six_volume(t);
+    const double fold = std::abs(six_volume(mesh_.nodes[a], mesh_.nodes[b], mesh_.nodes[c], mesh_.nodes[d]));
+    const double tol = 1e-9 * (v_in + v_out);
+    if (std::abs(n_in - (v_in + fold)) > tol || std::abs(n_out - (v_out - fold)) > tol) return out;
+    out.removed = inner;
+    out.removed.insert(out.removed.end(), outer.begin(), outer.end());
+    out.added = t_in.tets;
+    out.added.insert(out.added.end(), t_out.tets.begin(), t_out.tets.end());
+    out.added_region.assign(t_in.tets.size(), {material, particle});
+    out.added_region.resize(out.added.size(), {mesh_.tet_material[outer.front()], mesh_.tet_particle[outer.front()]});
+    // Every other triangle and triangle edge stays.
+    if (!keeps_constraints(out, {edge_key(a, b)}, {face_key(a, b, c), face_key(a, b, d)})) return Flip{};
+    out.quality = std::min(t_in.quality, t_out.quality);
+    return out;
+  }
+
+  /// Makes the sphere patches convex (make_sphere_patches_convex).
+  ConvexPatchReport convexify_patches(const std::vector<std::int32_t>& triangle_patch, const std::vector<Vec3>& centres) {
+    ConvexPatchReport report;
+    auto& triangles = mesh_.triangles;
+    // Edge -> its triangles; an edge of more than two (on a curve where surfaces meet) is never flipped.
+    struct Sides {
+      std::int64_t t[2] = {-1, -1};
+      int count = 0;
+    };
+    std::unordered_map<std::uint64_t, Sides> edges;
+    edges.reserve(2 * triangles.size());
+    for (std::size_t t = 0; t < triangles.size(); ++t) {
+      for (int k = 0; k < 3; ++k) {
+        Sides& s = edges[edge_key(triangles[t][k], triangles[t][(k + 1) % 3])];
+        if (s.count < 2) s.t[s.count] = static_cast<std::int64_t>(t);
+        ++s.count;
+      }
+    }
+    // The patch edge (x, y) as (a, b, c, d, t0, t1): t0 = (a, b, c) and t1 = (b, a, d) in cyclic
+    // order; nullopt unless both triangles are of one patch and consistently oriented.
+    struct Quad {
+      std::uint32_t a, b, c, d;
+      std::size_t t0, t1;
+    };
+    auto quad_of = [&](std::uint64_t key) -> std::optional<Quad> {
+      const auto it = edges.find(key);
+      if (it == edges.end() || it->second.count != 2) return std::nullopt;
+      const auto t0 = static_cast<std::size_t>(it->second.t[0]), t1 = static_cast<std::size_t>(it->second.t[1]);
+      if (triangle_patch[t0] < 0 || triangle_patch[t0] != triangle_patch[t1]) return std::nullopt;
+      const auto x = static_cast<std::uint32_t>(key >> 32), y = static_cast<std::uint32_t>(key & 0xffffffffu);
+      const auto& f = triangles[t0];
+      const auto& g = triangles[t1];
+      int k = 0;
+      while (f[k] == x || f[k] == y) ++k;
+      Quad q{f[(k + 1) % 3], f[(k + 2) % 3], f[k], 0, t0, t1};
+      int j = 0;
+      while (g[j] == x || g[j] == y) ++j;
+      q.d = g[j];
+      if (g[(j + 1) % 3] != q.b) return std::nullopt;  // t1 must run b -> a
+      return q;
+    };
+    auto reflex = [&](const Quad& q) {
+      return is_reflex_edge(mesh_.nodes[q.a], mesh_.nodes[q.b], mesh_.nodes[q.c], mesh_.nodes[q.d]);
+    };
+    std::vector<std::uint64_t> stack;
+    for (const auto& [key, sides] : edges) {
+      const auto q = quad_of(key);
+      if (!q) continue;
+      stack.push_back(key);
+      report.reflex_before += reflex(*q);
+    }
+    std::sort(stack.begin(), stack.end());  // the order of the hash map is not the same everywhere
+    auto outward = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, const Vec3& centre) {
+      const Vec3 n = cross(mesh_.nodes[b] - mesh_.nodes[a], mesh_.nodes[c] - mesh_.nodes[a]);
+      return dot(n, (mesh_.nodes[a] + mesh_.nodes[b] + mesh_.nodes[c]) * (1.0 / 3.0) - centre) > 0;
+    };
+    // Each flip strictly increases the volume inside a patch (Lawson's argument on a sphere), so
+    // the loop ends; the cap guards against floating-point ties.
+    const std::size_t cap = 20 * triangles.size() + 100;
+    std::size_t tries = 0;
+    while (!stack.empty() && tries++ < cap) {
+      const std::uint64_t key = stack.back();
+      stack.pop_back();
+      const auto q = quad_of(key);
+      if (!q || !reflex(*q)) continue;
+      const Vec3& centre = centres[static_cast<std::size_t>(triangle_patch[q->t0])];
+      if (!outward(q->a, q->d, q->c, centre) || !outward(q->d, q->b, q->c, centre)) continue;
+      const std::int32_t particle = mesh_.triangle_particle[q->t0];
+      // The inner region: the tetrahedra of that particle (its material from any of them).
+      std::int32_t material = -1;
+      for (auto t : node_tets_[q->a]) if (mesh_.tet_particle[t] == particle) material = mesh_.tet_material[t];
+      if (material < 0) continue;
+      Flip flip = flip_surface_edge(q->a, q->b, q->c, q->d, material, particle);
+      if (flip.quality < 0) continue;
+      apply(std::move(flip));
+      ++report.flips;
+      // The triangles, their edge map and the constraints.
+      const auto [a, b, c, d, t0, t1] = *q;
+      triangles[t0] = {a, d, c};
+      triangles[t1] = {d, b, c};
+      edges.erase(edge_key(a, b));
+      edges[edge_key(c, d)] = Sides{{static_cast<std::int64_t>(t0), static_cast<std::int64_t>(t1)}, 2};
+      auto move_side = [&](std::uint32_t x, std::uint32_t y, std::size_t from, std::size_t to) {
+        Sides& s = edges[edge_key(x, y)];
+        for (auto& side : s.t) if (side == static_cast<std::int64_t>(from)) side = static_cast<std::int64_t>(to);
+      };
+      move_side(a, d, t1, t0);
+      move_side(b, c, t0, t1);
+      constrained_.erase(edge_key(a, b));
+      constrained_.insert(edge_key(c, d));
+      constrained_faces_.erase(face_key(a, b, c));
+      constrained_faces_.erase(face_key(a, b, d));
+      constrained_faces_.insert(face_key(a, d, c));
+      constrained_faces_.insert(face_key(d, b, c));
+      for (auto next : {edge_key(a, d), edge_key(d, b), edge_key(b, c), edge_key(c, a)}) stack.push_back(next);
+    }
+    for (const auto& [key, sides] : edges) {
+      const auto q = quad_of(key);
+      if (q) report.reflex_after += reflex(*q);
+    }
+    return report;
+  }
+
+ private:
 
   // 2-3 flip of the face of tetrahedron t opposite its corner `skip`: with the neighbour across it,
   // (a, b, c, d) + (a, b, c, e) become (a, b, e, d), (b, c, e, d), (c, a, e, d).
@@ -466,6 +707,15 @@ class Improver {
 };
 
 }  // namespace
+
+ConvexPatchReport make_sphere_patches_convex(TetMesh& mesh, const std::vector<std::int32_t>& triangle_patch,
+                                             const std::vector<Vec3>& centres) {
+  verify(triangle_patch.size() == mesh.triangles.size(), "one patch index per triangle");
+  Improver improver(mesh);
+  const ConvexPatchReport report = improver.convexify_patches(triangle_patch, centres);
+  improver.compact();
+  return report;
+}
 
 FlipReport improve_by_flips(TetMesh& mesh, double target_deg, int passes) {
   FlipReport report;

@@ -5,6 +5,8 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 #include "mesh/tet_mesh.hpp"
 
@@ -20,6 +22,36 @@ struct FlipReport {
   double min_dihedral_before_deg = 180;
   double min_dihedral_after_deg = 180;
 };
+
+/// What make_sphere_patches_convex did.
+struct ConvexPatchReport {
+  std::size_t reflex_before = 0;  ///< reflex patch edges at the start
+  std::size_t flips = 0;          ///< surface edges flipped
+  std::size_t reflex_after = 0;   ///< reflex patch edges left (no valid retriangulation of their rings)
+};
+
+/// Makes the triangulated sphere patches of a finished mesh convex: Lawson's flips of
+/// sphere_surface_flips.hpp (a reflex edge of two triangles of one patch is replaced by the other
+/// diagonal of its quadrilateral, until no edge is reflex), each done in the tetrahedral mesh.
+///
+/// Why here and not on the surface mesh before the volume mesh: gmsh 4.8 can only replace a
+/// surface's triangles by clearing the surface and adding nodes and elements again, and every
+/// addition rebuilds its node cache over the whole model, which made that quadratic in the pack
+/// (168 s of 5 000 spheres' 573 s). Here each flip is local: the tetrahedra round the edge on
+/// either side are replaced by the best triangulations of their half rings (the edge removal of
+/// improve_by_flips with an open ring), and the fold (a, b, c, d) passes to the particle; every
+/// node stays, the two regions keep their volumes up to that of the fold, and the flips of a
+/// patch are the same as those before the volume mesh (the convex triangulation of points on a
+/// sphere with a fixed boundary is unique up to ties), except where a ring has no valid
+/// triangulation (counted in reflex_after).
+/// @param mesh a conformal mesh, positively oriented tetrahedra, interface triangles oriented out
+///   of their particle; its tetrahedra and triangles are changed in place, tags kept
+/// @param triangle_patch for each triangle, the index of its sphere patch in @p centres, or -1 for
+///   a triangle that is never flipped (boundary faces, contacts, merged necks); edges between two
+///   patches are never flipped
+/// @param centres each patch's sphere centre, in the coordinates of the nodes, world units
+ConvexPatchReport make_sphere_patches_convex(TetMesh& mesh, const std::vector<std::int32_t>& triangle_patch,
+                                             const std::vector<Vec3>& centres);
 
 /// Removes slivers by flips, worst tetrahedron first (the edge removal of Shewchuk, "Two discrete
 /// optimization algorithms for the topological improvement of tetrahedral meshes", 2002: the ring
