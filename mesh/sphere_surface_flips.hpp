@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 /// @file Edge flips that make the surface triangulation of a sphere patch convex (Lawson's
-/// algorithm with the in-sphere-cap test), before the volume mesh is built.
+/// algorithm with the in-sphere-cap test), on the surface alone; the backend makes them in the
+/// finished tetrahedral mesh (tet_flips.hpp make_sphere_patches_convex, tested to give the same
+/// triangles as this form), with the same reflex-edge test.
 #pragma once
 
 #include <array>
@@ -24,7 +26,9 @@ namespace packforge::mesh {
 /// with "d outside the plane of abc" as the non-Delaunay test end with every edge convex.
 ///
 /// Edges on the patch boundary (used by one triangle) are never flipped; a flip that would fold a
-/// triangle or duplicate an edge is skipped.
+/// triangle or duplicate an edge is skipped. gmsh 4.8 can take such a surface back only by
+/// re-adding it, at a cost proportional to the whole model per surface (tet_flips.hpp), so the
+/// backend no longer calls this form; it is the reference for the mesh form.
 /// @param nodes coordinates indexed by the triangles' entries, world units
 /// @param triangles the patch, each triangle with its normal (b - a) x (c - a) pointing away from
 ///   @p centre; rewritten in place, orientation kept

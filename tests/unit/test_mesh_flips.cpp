@@ -11,6 +11,7 @@
 #include <map>
 #include <cstdio>
 #include <numbers>
+#include <set>
 #include <string>
 
 #include "mesh/gap_policy.hpp"
@@ -19,6 +20,7 @@
 #include "mesh/periodic_pairs.hpp"
 #include "mesh/sphere_surface_flips.hpp"
 #include "mesh/tet_flips.hpp"
+#include "packer/random.hpp"
 #include "test_mesh_packs.hpp"
 
 namespace packforge::mesh {
@@ -308,6 +310,92 @@ TEST(SpherePatchesInTheMesh, EdgesBetweenTwoPatchesOrOffPatchesAreNeverFlipped) 
     EXPECT_EQ(mesh.tets, before.tets);
     EXPECT_EQ(mesh.triangles, before.triangles);
   }
+}
+
+// A jittered latitude-longitude patch of a sphere (radius 2 about (1, 2, 3)), each quad split
+// along a random diagonal (many valleys), as the interface between two cones of tetrahedra: the
+// particle's from the centre, the binder's from an apex 3 radii out; the cones' sides are
+// boundary triangles. The flips in the mesh give exactly the triangles of the surface-only
+// Lawson flips (make_sphere_patch_convex), the form that ran on gmsh's surface mesh before: the
+// convex triangulation of points on a sphere with a fixed boundary is unique.
+TEST(SpherePatchesInTheMesh, AJitteredPatchGetsTheTrianglesOfTheSurfaceFlips) {
+  const Vec3 centre{1, 2, 3};
+  const double radius = 2;
+  Random random(5);
+  const int n = 8;
+  TetMesh mesh;
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j) {
+      const double theta = 0.3 * (i - n / 2 + random.uniform(-0.3, 0.3) * (i > 0 && i < n)) / (n / 2);
+      const double phi = 0.3 * (j - n / 2 + random.uniform(-0.3, 0.3) * (j > 0 && j < n)) / (n / 2);
+      mesh.nodes.push_back(centre + Vec3{std::sin(theta), std::cos(theta) * std::sin(phi), std::cos(theta) * std::cos(phi)} * radius);
+    }
+  const auto inner = static_cast<std::uint32_t>(mesh.nodes.size()), outer = inner + 1;
+  mesh.nodes.push_back(centre);
+  mesh.nodes.push_back(centre + Vec3{0, 0, 3 * radius});
+  std::vector<std::array<std::uint32_t, 3>> surface;
+  auto id = [&](int i, int j) { return static_cast<std::uint32_t>(i * (n + 1) + j); };
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) {
+      const auto a = id(i, j), b = id(i + 1, j), c = id(i + 1, j + 1), d = id(i, j + 1);
+      if (random.uniform(0, 1) < 0.5) {
+        surface.push_back({a, b, c});
+        surface.push_back({a, c, d});
+      } else {
+        surface.push_back({a, b, d});
+        surface.push_back({b, c, d});
+      }
+    }
+  for (auto& f : surface) {
+    if (dot(cross3(mesh.nodes[f[1]] - mesh.nodes[f[0]], mesh.nodes[f[2]] - mesh.nodes[f[0]]), mesh.nodes[f[0]] - centre) < 0) {
+      std::swap(f[1], f[2]);
+    }
+  }
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> uses;
+  for (const auto& f : surface) {
+    for (std::uint32_t apex : {inner, outer}) {
+      mesh.tets.push_back({apex, f[0], f[1], f[2]});
+      if (tet_volume(mesh, mesh.tets.size() - 1) < 0) std::swap(mesh.tets.back()[2], mesh.tets.back()[3]);
+      mesh.tet_material.push_back(apex == inner ? 1 : 0);
+      mesh.tet_particle.push_back(apex == inner ? 0 : -1);
+    }
+    mesh.triangles.push_back(f);
+    mesh.triangle_tag.push_back(kInterfaceTagBase + 1);
+    mesh.triangle_particle.push_back(0);
+    for (int k = 0; k < 3; ++k) ++uses[std::minmax(f[k], f[(k + 1) % 3])];
+  }
+  std::vector<std::int32_t> patch(mesh.triangles.size(), 0);
+  for (const auto& [edge, count] : uses) {
+    if (count != 1) continue;
+    for (std::uint32_t apex : {inner, outer}) {
+      mesh.triangles.push_back({apex, edge.first, edge.second});
+      mesh.triangle_tag.push_back(1);
+      mesh.triangle_particle.push_back(-1);
+      patch.push_back(-1);
+    }
+  }
+  const TetMesh before = mesh;
+  const double volume = total_volume(mesh);
+
+  std::vector<Vec3> surface_nodes(mesh.nodes.begin(), mesh.nodes.begin() + inner);
+  auto reference = surface;
+  const std::size_t surface_flips = make_sphere_patch_convex(surface_nodes, reference, centre);
+  ASSERT_GT(surface_flips, 10u);
+  const ConvexPatchReport report = make_sphere_patches_convex(mesh, patch, {centre});
+  EXPECT_GT(report.reflex_before, 10u);
+  EXPECT_EQ(report.reflex_after, 0u);
+  auto as_set = [](const auto& triangles, std::size_t count) {
+    std::set<Face> out;
+    for (std::size_t k = 0; k < count; ++k) out.insert(sorted(triangles[k]));
+    return out;
+  };
+  EXPECT_EQ(as_set(mesh.triangles, surface.size()), as_set(reference, reference.size()));
+  EXPECT_TRUE(std::equal(mesh.triangles.begin() + static_cast<std::ptrdiff_t>(surface.size()), mesh.triangles.end(),
+                         before.triangles.begin() + static_cast<std::ptrdiff_t>(surface.size())));
+  EXPECT_EQ(mesh.triangle_tag, before.triangle_tag);
+  EXPECT_EQ(mesh.nodes, before.nodes);
+  EXPECT_NEAR(total_volume(mesh), volume, 1e-12 * volume);
+  expect_conformal(mesh);
 }
 
 // Reflex edges between two interface triangles of one particle whose four nodes lie on its
