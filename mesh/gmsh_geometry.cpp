@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <vector>
 
 #include "mesh/gmsh_necks.hpp"
@@ -60,21 +61,48 @@ bool clear_of_boundary(const Domain& domain, const Vec3& c, double r, double mar
 
 // An OpenCASCADE sphere has two pole vertices (on its axis, +z by default) and a seam between
 // them. A pole just off a periodic face puts a vertex next to the face's intersection circle and
-// leaves slivers (seen: centre 0.006 from the face, min dihedral 0.9 deg). So each sphere's axis
-// is turned to the direction, among axes and diagonals, whose poles lie farthest from every face
-// plane it could come near.
-Vec3 pole_axis(const Domain& domain, const Vec3& c, double r) {
-  static const Vec3 candidates[] = {{0, 0, 1}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {1, -1, 0}, {1, 0, 1}, {1, 0, -1},
-                                    {0, 1, 1}, {0, 1, -1}, {1, 1, 1}, {1, 1, -1}, {1, -1, 1}, {-1, 1, 1}};
+// leaves slivers (seen: centre 0.006 from the face, min dihedral 0.9 deg); a pole on a neck's
+// circle (merge policy) makes OpenCASCADE's sphere-cylinder intersection fail without an error
+// (seen on the 500-sphere pack: the other sphere's pole 0.1 deg off the circle, the cut left the
+// cylinder's end whole and the 3-D fragment then lost that sphere's cap). So each sphere's axis is
+// turned to the direction, among axes and diagonals, whose poles lie farthest from every face
+// plane it could come near and from every neck circle on it (arc length); a sphere with neck
+// circles also tries the other primitive directions of [-2, 2]^3, since a few necks can come
+// near all thirteen.
+Vec3 pole_axis(const Domain& domain, const Vec3& c, double r, const std::vector<NeckCircle>& circles) {
+  static const std::vector<Vec3> candidates = [] {
+    std::vector<Vec3> v{{0, 0, 1}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}, {1, -1, 0}, {1, 0, 1}, {1, 0, -1},
+                        {0, 1, 1}, {0, 1, -1}, {1, 1, 1}, {1, 1, -1}, {1, -1, 1}, {-1, 1, 1}};
+    const std::size_t first = v.size();
+    for (int x = -2; x <= 2; ++x)
+      for (int y = -2; y <= 2; ++y)
+        for (int z = -2; z <= 2; ++z) {
+          // One of u and -u (z > 0, or z = 0 and y > 0, or z = y = 0 and x > 0), gcd 1.
+          if (!(z > 0 || (z == 0 && (y > 0 || (y == 0 && x > 0))))) continue;
+          if (std::gcd(std::gcd(std::abs(x), std::abs(y)), std::abs(z)) != 1) continue;
+          const Vec3 u{double(x), double(y), double(z)};
+          bool known = false;
+          for (std::size_t k = 0; k < first && !known; ++k) {
+            known = std::abs(dot(v[k], u)) > (1 - 1e-12) * norm(v[k]) * norm(u);
+          }
+          if (!known) v.push_back(u);
+        }
+    return v;
+  }();
+  const std::size_t tried = circles.empty() ? 13 : candidates.size();
   const Vec3 lo = domain.lower(), up = domain.upper();
   Vec3 best{0, 0, 1};
   double best_score = -1;
-  for (Vec3 u : candidates) {
-    u = u * (1.0 / norm(u));
+  for (std::size_t k = 0; k < tried; ++k) {
+    const Vec3 u = candidates[k] * (1.0 / norm(candidates[k]));
     double score = 1e300;
     for (int sign : {-1, 1}) {
       const Vec3 pole = c + u * (sign * r);
       for (int a = 0; a < 3; ++a) score = std::min({score, std::abs(pole[a] - lo[a]), std::abs(pole[a] - up[a])});
+      for (const auto& circle : circles) {
+        const double angle = std::acos(std::clamp(sign * dot(u, circle.direction), -1.0, 1.0));
+        score = std::min(score, r * std::abs(angle - circle.angular_radius));
+      }
     }
     if (score > best_score + 1e-12) {
       best_score = score;
@@ -84,9 +112,9 @@ Vec3 pole_axis(const Domain& domain, const Vec3& c, double r) {
   return best;
 }
 
-int add_sphere(const Domain& domain, const Vec3& c, double r) {
+int add_sphere(const Domain& domain, const Vec3& c, double r, const std::vector<NeckCircle>& circles = {}) {
   const int tag = gmsh::model::occ::addSphere(c.x, c.y, c.z, r);
-  const Vec3 u = pole_axis(domain, c, r);
+  const Vec3 u = pole_axis(domain, c, r, circles);
   if (u.z < 1) {
     // Rotate +z onto u about z x u.
     const Vec3 axis{-u.y, u.x, 0};
@@ -223,7 +251,9 @@ PackGeometry build_pack_geometry(const Pack& pack, const GapDecision& decision, 
   // merge policy's bodies: each particle's solid (sphere, owned necks) shares faces with others.
   const bool separated = decision.min_gap > margin && decision.necks.empty();
   const OwnedNecks necks(decision);
-  auto sphere_maker = [&domain](const Vec3& c, double r) { return add_sphere(domain, c, r); };
+  auto sphere_maker = [&domain, &necks](std::size_t i, const Vec3& c, double r) {
+    return add_sphere(domain, c, r, necks.circles(i));
+  };
 
   add_domain_solid(domain);
   gmsh::vectorpair domain_faces;
@@ -267,7 +297,7 @@ PackGeometry build_pack_geometry(const Pack& pack, const GapDecision& decision, 
         }
   }
   // The 3-D path's solids: spheres, and under merge the particles with their necks.
-  for (int solid : add_particle_solids(decision, necks, requests, sphere_maker)) solids.emplace_back(3, solid);
+  for (int solid : add_particle_solids(decision, necks, requests, domain, sphere_maker)) solids.emplace_back(3, solid);
   check_cancel(progress);
   PackGeometry out;
   if (!separated) {

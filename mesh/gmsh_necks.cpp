@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <set>
 #include <tuple>
 
@@ -15,12 +16,16 @@
 namespace packforge::mesh::detail {
 
 OwnedNecks::OwnedNecks(const GapDecision& decision)
-    : owned_(decision.radii.size()), reach_(decision.radii), batch_(decision.radii.size(), -1) {
+    : owned_(decision.radii.size()), circles_(decision.radii.size()), reach_(decision.radii),
+      batch_(decision.radii.size(), -1) {
   std::vector<std::vector<std::uint32_t>> joined(decision.radii.size());
   for (const auto& neck : decision.necks) {
     owned_[neck.owner].push_back(&neck);
     joined[neck.owner].push_back(neck.other);
     joined[neck.other].push_back(neck.owner);
+    const Vec3 u = neck.axis * (1.0 / norm(neck.axis));
+    circles_[neck.owner].push_back({u, std::asin(neck.radius / decision.radii[neck.owner])});
+    circles_[neck.other].push_back({u * -1.0, std::asin(neck.radius / decision.radii[neck.other])});
     // The neck's farthest point outside the other sphere: on the circle where the cylinder meets
     // it, at distance d - sqrt(r_other^2 - a^2) along the axis and a from it.
     const double r = decision.radii[neck.other], a = neck.radius;
@@ -39,6 +44,12 @@ OwnedNecks::OwnedNecks(const GapDecision& decision)
 
 namespace {
 
+// Relative difference between a particle solid's OpenCASCADE volume and its exact value above
+// which a boolean is taken to have failed: the volume integrals are good to 1e-7 or better away
+// from degenerate configurations (4e-5 with a pole 1 deg from a neck circle), and a neck's
+// cylinder end left whole inside the other sphere adds about 4e-3.
+constexpr double kSolidVolumeTolerance = 1e-4;
+
 // The volume each input object became, checked to be one volume per object, all distinct.
 std::vector<int> one_volume_each(const std::vector<gmsh::vectorpair>& map, std::size_t objects, const char* step) {
   std::vector<int> out(objects);
@@ -56,8 +67,10 @@ std::vector<int> one_volume_each(const std::vector<gmsh::vectorpair>& map, std::
 }  // namespace
 
 std::vector<int> add_particle_solids(const GapDecision& decision, const OwnedNecks& necks,
-                                     const std::vector<SolidRequest>& requests,
-                                     const std::function<int(const Vec3&, double)>& sphere_maker) {
+                                     const std::vector<SolidRequest>& requests, const Domain& domain,
+                                     const std::function<int(std::size_t, const Vec3&, double)>& sphere_maker) {
+  const Vec3 edges = domain.edge_lengths();
+  const auto periodic = domain.periodic_axes();
   struct Batch {
     std::vector<std::size_t> members;  // request indices
     gmsh::vectorpair spheres, cylinders;
@@ -68,7 +81,7 @@ std::vector<int> add_particle_solids(const GapDecision& decision, const OwnedNec
   std::map<int, Batch> batches;
   for (std::size_t k = 0; k < requests.size(); ++k) {
     const auto& [i, centre] = requests[k];
-    tags[k] = sphere_maker(centre, decision.radii[i]);
+    tags[k] = sphere_maker(i, centre, decision.radii[i]);
     if (necks.of(i).empty()) continue;
     Batch& b = batches[necks.batch()[i]];
     b.members.push_back(k);
@@ -81,12 +94,17 @@ std::vector<int> add_particle_solids(const GapDecision& decision, const OwnedNec
       const double r = decision.radii[neck->other], a = neck->radius, d = norm(neck->axis);
       const Vec3 stem = neck->axis * ((d - 0.5 * (std::sqrt(r * r - a * a) + 0.7 * r)) / d);
       b.cylinders.emplace_back(3, gmsh::model::occ::addCylinder(centre.x, centre.y, centre.z, stem.x, stem.y, stem.z, a));
-      const Vec3 other = centre + neck->axis;
-      // Images of one particle lie a period apart: a key on a coarse grid of the centre tells them apart.
-      const double cell = 0.5 * decision.radii[neck->other];
-      b.others.emplace(std::make_tuple(static_cast<std::size_t>(neck->other), std::llround(other.x / cell),
-                                       std::llround(other.y / cell), std::llround(other.z / cell)),
-                       other);
+      // The other sphere where its own copy is (gmsh_geometry: wrapped centre plus whole
+      // periods), bit for bit: the cap the cut leaves must be that copy's surface, and its pole
+      // axis is chosen from its centre.
+      const Vec3 target = centre + neck->axis, home = domain.wrap(decision.centres[neck->other]);
+      long long period[3] = {0, 0, 0};
+      for (int k_axis = 0; k_axis < 3; ++k_axis) {
+        if (periodic[k_axis]) period[k_axis] = std::llround((target[k_axis] - home[k_axis]) / edges[k_axis]);
+      }
+      const Vec3 other = home + Vec3{static_cast<int>(period[0]) * edges.x, static_cast<int>(period[1]) * edges.y,
+                                     static_cast<int>(period[2]) * edges.z};
+      b.others.emplace(std::make_tuple(static_cast<std::size_t>(neck->other), period[0], period[1], period[2]), other);
     }
   }
   for (auto& [index, b] : batches) {
@@ -110,10 +128,27 @@ std::vector<int> add_particle_solids(const GapDecision& decision, const OwnedNec
     const std::vector<int> solids = one_volume_each(owner, b.members.size(), "fuse");
     gmsh::vectorpair objects, cutters;
     for (int s : solids) objects.emplace_back(3, s);
-    for (const auto& [key, other] : b.others) cutters.emplace_back(3, sphere_maker(other, decision.radii[std::get<0>(key)]));
+    for (const auto& [key, other] : b.others) {
+      const std::size_t j = std::get<0>(key);
+      cutters.emplace_back(3, sphere_maker(j, other, decision.radii[j]));
+    }
     gmsh::model::occ::cut(objects, cutters, cut, map);
     const std::vector<int> result = one_volume_each(map, objects.size(), "cut");
-    for (std::size_t q = 0; q < b.members.size(); ++q) tags[b.members[q]] = result[q];
+    for (std::size_t q = 0; q < b.members.size(); ++q) {
+      const std::size_t i = requests[b.members[q]].particle;
+      // The solid is the sphere and its necks less the lenses where a partner overlaps it, and
+      // each neck's volume (gap_merge.hpp: neck_volume) already has its lens taken off.
+      double exact = 4.0 / 3.0 * std::numbers::pi * std::pow(decision.radii[i], 3);
+      for (const Neck* neck : necks.of(i)) exact += neck->volume;
+      double volume = 0;
+      gmsh::model::occ::getMass(3, result[q], volume);
+      if (std::abs(volume - exact) > kSolidVolumeTolerance * exact) {
+        throw GeometryError("gmsh backend: OpenCASCADE built merged particle " + std::to_string(i) + "'s solid with volume " +
+                            std::to_string(volume) + " instead of " + std::to_string(exact) +
+                            " (a fuse or cut of its necks failed)");
+      }
+      tags[b.members[q]] = result[q];
+    }
   }
   return tags;
 }

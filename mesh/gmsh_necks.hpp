@@ -13,12 +13,22 @@
 
 namespace packforge::mesh::detail {
 
+/// A circle on a particle's sphere where a neck's cylinder meets it: the cylinder's axis
+/// direction seen from the sphere's centre, and the circle's angular radius asin(a / r).
+struct NeckCircle {
+  Vec3 direction;         ///< unit vector from the sphere's centre along the neck's axis
+  double angular_radius;  ///< radians
+};
+
 /// The necks each particle owns (GapDecision::necks), and how far its body reaches.
 class OwnedNecks {
  public:
   explicit OwnedNecks(const GapDecision& decision);
   /// The necks particle @p i owns (empty under shrink).
   const std::vector<const Neck*>& of(std::size_t i) const { return owned_[i]; }
+  /// The neck circles on particle @p i's sphere, of the necks it owns and of those ending on it
+  /// (empty under shrink).
+  const std::vector<NeckCircle>& circles(std::size_t i) const { return circles_[i]; }
   /// The radius about particle @p i's centre of a ball holding its sphere and its necks' parts
   /// outside the spheres they end on, world units (its radius without necks).
   double reach(std::size_t i) const { return reach_[i]; }
@@ -29,6 +39,7 @@ class OwnedNecks {
 
  private:
   std::vector<std::vector<const Neck*>> owned_;
+  std::vector<std::vector<NeckCircle>> circles_;
   std::vector<double> reach_;
   std::vector<int> batch_;
 };
@@ -49,11 +60,18 @@ struct SolidRequest {
 /// The booleans run batch by batch (OwnedNecks::batch): gmsh's bookkeeping of each boolean grows
 /// with the model, so one fuse and one cut per particle made the build quadratic (seen: 35 s CPU
 /// for 500 spheres with 457 necks).
-/// @param sphere_maker adds a sphere (centre, radius) and returns its volume tag
+/// Each solid's volume is checked against its exact value (sphere and owned necks): an
+/// OpenCASCADE boolean can fail without an error and leave a solid unchanged (seen: a cut that
+/// left a neck's cylinder end whole, the other sphere's pole lying on the neck circle).
+/// @param domain the pack's domain: a cutter is placed at the other particle's wrapped centre
+///   plus whole periods, bit-identical to the copy of that particle built from its request
+/// @param sphere_maker adds particle i's sphere (particle, centre, radius) and returns its volume
+///   tag; it must give every copy of one particle the same parametrization (pole axis)
 /// @return the solids' volume tags, in the order of @p requests
-/// @throws GeometryError when OpenCASCADE does not return one solid per particle
+/// @throws GeometryError when OpenCASCADE does not return one solid per particle, or a solid
+///   whose volume is off its exact value
 std::vector<int> add_particle_solids(const GapDecision& decision, const OwnedNecks& necks,
-                                     const std::vector<SolidRequest>& requests,
-                                     const std::function<int(const Vec3&, double)>& sphere_maker);
+                                     const std::vector<SolidRequest>& requests, const Domain& domain,
+                                     const std::function<int(std::size_t, const Vec3&, double)>& sphere_maker);
 
 }  // namespace packforge::mesh::detail

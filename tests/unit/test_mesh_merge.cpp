@@ -308,5 +308,51 @@ TEST(GmshMerge, ChainAcrossAPeriodicFaceGivesAPeriodicMesh) {
   }
 }
 
+// The 500-sphere benchmark pack's failure, alone: a sphere 0.027 from the periodic face x = 8
+// (its poles best placed on the x axis, away from the face planes) and a neck whose circle on it
+// passes 0.1 deg from its +x pole. OpenCASCADE's cut of the owner's cylinder by that sphere then
+// left the cylinder's end whole, without an error, and the 3-D fragment lost the sphere's cap
+// (0.3 % of the domain missing). The poles now keep clear of neck circles too.
+TEST(GmshMerge, ANeckCircleNearASpherePoleIsCutExactly) {
+  const double edge = 8, r_small = 0.87, r_large = 1.2;
+  const Domain domain = Domain::periodic_box({edge, edge, edge});
+  Pack pack = testing::empty_pack(domain);
+  const Vec3 small{edge - 0.027, 4, 4};
+  const double theta = std::asin(0.3) + 0.1 * std::numbers::pi / 180;  // a / r_small = 0.3
+  const Vec3 large = small + Vec3{std::cos(theta), 0, std::sin(theta)} * (r_small + r_large) - Vec3{edge, 0, 0};
+  pack.add(large, r_large, 0);
+  pack.add(small, r_small, 0);
+  NullProgress progress;
+  const MeshResult result = mesh_pack(
+      pack, {.element_size = 0.6, .min_gap = 0.1, .gap_policy = GapPolicy::merge, .elements_per_circle = 16}, progress);
+  ASSERT_EQ(result.gaps.necks.size(), 1u);
+  ASSERT_EQ(result.gaps.nudged, 0u);
+  EXPECT_EQ(result.gaps.necks[0].owner, 0u);
+  EXPECT_EQ(result.quality.inverted, 0u);
+  // Nothing lost: the pieces fill the box, and each particle (both of the small one's copies
+  // together) has its exact volume less the polygonal error of a sphere at 16 el./circle (up to
+  // 4 %; the lost cap was 48 % of the small particle).
+  double total = 0;
+  for (double v : result.mesh_volumes) total += v;
+  EXPECT_NEAR(total, domain.volume(), 1e-6 * domain.volume());
+  std::map<std::int32_t, double> particle_volume;
+  for (std::size_t t = 0; t < result.mesh.tets.size(); ++t) {
+    particle_volume[result.mesh.tet_particle[t]] += tet_volume(result.mesh, t);
+  }
+  const double neck = neck_volume_by_quadrature(r_large, r_small, r_large + r_small, 0.3 * r_small);
+  EXPECT_NEAR(particle_volume[0] / (sphere_volume(r_large) + neck), 1.0, 0.05);
+  EXPECT_NEAR(particle_volume[1] / sphere_volume(r_small), 1.0, 0.05);
+  // The small sphere's copy across the face x = 0 is there: particle 1 has nodes on both faces.
+  bool low = false, high = false;
+  for (std::size_t t = 0; t < result.mesh.tets.size(); ++t) {
+    if (result.mesh.tet_particle[t] != 1) continue;
+    for (auto v : result.mesh.tets[t]) {
+      low = low || result.mesh.nodes[v].x < 1e-9;
+      high = high || result.mesh.nodes[v].x > edge - 1e-9;
+    }
+  }
+  EXPECT_TRUE(low && high);
+}
+
 }  // namespace
 }  // namespace packforge::mesh
