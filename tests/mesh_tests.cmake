@@ -52,6 +52,12 @@ set_tests_properties(mesh_gmsh_read PROPERTIES FIXTURES_REQUIRED mesh_samples LA
 add_test(NAME mesh_dolfinx_periodic
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/mesh_dolfinx_periodic.py ${PACKFORGE_MESH_SAMPLES}/periodic_box)
 set_tests_properties(mesh_dolfinx_periodic PROPERTIES FIXTURES_REQUIRED mesh_samples LABELS "real_client;slow")
+# The same on the merged periodic sample (gap policy "merge", bodies crossing the face x = 0):
+# every upper-face node constrained, the solution equal to its master's there (about 4 s).
+add_test(NAME mesh_dolfinx_periodic_merge
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/mesh_dolfinx_periodic.py
+          ${PACKFORGE_MESH_SAMPLES}/merge_periodic_box --every-node)
+set_tests_properties(mesh_dolfinx_periodic_merge PROPERTIES FIXTURES_REQUIRED mesh_samples LABELS real_client)
 
 # The simple cubic array: the mesh path's k_eff (dolfinx P1 on our meshes at h = 0.2 .. 0.07)
 # converges at about second order to the dolfinx reference that the voxel path is checked against.

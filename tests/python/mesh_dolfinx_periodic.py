@@ -10,7 +10,10 @@ sample it leaves 18 of 995 (one cluster on a sphere cap of z_max) unconstrained,
 mesh's own periodic matching (test_mesh_gmsh) and checkMesh's coupled-point match both find every
 node's partner; seemingly its geometric master search misses those points (not investigated yet).
 
-Usage: mesh_dolfinx_periodic.py PERIODIC_SAMPLE_FOLDER"""
+With --every-node (the merged sample, whose bodies cross the faces through their spheres): every
+node on an upper face must be constrained, and the solution must take its master's value there.
+
+Usage: mesh_dolfinx_periodic.py PERIODIC_SAMPLE_FOLDER [--every-node]"""
 import sys
 
 import numpy as np
@@ -22,6 +25,7 @@ from mpi4py import MPI
 
 def main():
     folder = sys.argv[1]
+    every_node = "--every-node" in sys.argv[2:]
     comm = MPI.COMM_WORLD
     with io.XDMFFile(comm, folder + "/pack.xdmf", "r") as f:
         mesh = f.read_mesh(name="mesh")
@@ -74,9 +78,23 @@ def main():
     vol = {t: fem.assemble_scalar(fem.form(one * dx(t))) for t in conductivity}
     arithmetic = sum(vol[t] * conductivity[t] for t in vol) / sum(vol.values())
     harmonic = sum(vol.values()) / sum(vol[t] / conductivity[t] for t in vol)
+    # The solution at each upper-face node against the node its constraint names (found by
+    # coordinates, independently of dolfinx_mpc's own search).
+    coords = V.tabulate_dof_coordinates()
+    key = lambda p: tuple(np.round(p / tol).astype(np.int64))
+    dof_at = {key(p): d for d, p in enumerate(coords)}
+    upper = np.flatnonzero(on_upper(coords.T))
+    masters = to_master(coords[upper].T.copy()).T
+    found = [dof_at.get(key(p), -1) for p in masters]
+    matched = [(s, m) for s, m in zip(upper, found) if m >= 0]
+    scale = max(np.abs(uh.x.array).max(), 1e-300)
+    jump = max((abs(uh.x.array[s] - uh.x.array[m]) for s, m in matched), default=0.0) / scale
     print(f"periodic k_eff {k_eff:.6g} W/(m K); Wiener bounds [{harmonic:.6g}, {arithmetic:.6g}]; "
-          f"{slaves} constrained nodes of {upper_nodes} on the upper faces")
+          f"{slaves} constrained nodes of {upper_nodes} on the upper faces; {len(matched)} of {len(upper)} upper "
+          f"dofs have a master node, largest jump {jump:.2e} of max |u|")
     ok = harmonic <= k_eff <= arithmetic and slaves >= 0.95 * upper_nodes
+    if every_node:
+        ok = ok and slaves == upper_nodes and len(matched) == len(upper) and jump < 1e-8
     return 0 if ok else 1
 
 
