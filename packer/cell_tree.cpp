@@ -49,10 +49,10 @@ CellTree::CellTree(const Layout& layout)
   const Level& last = levels_.back();
   const std::size_t total =
       last.first + static_cast<std::size_t>(last.cells[0]) * last.cells[1] * static_cast<std::size_t>(last.cells[2]);
-  head_.assign(total, none);
-  counts_.assign(total, Counts{});
+  verify(total < kNotInTree, "cell count fits 32-bit cell indices");
+  members_.assign(total, Members{});
+  subtree_.assign(total, 0);
   next_.assign(layout.particles, none);
-  prev_.assign(layout.particles, none);
   flat_.assign(layout.particles, kNotInTree);
   address_.assign(layout.particles, CellAddress{});
 }
@@ -77,16 +77,22 @@ CellAddress CellTree::locate(int l, const Vec3& point) const {
 void CellTree::insert(std::uint32_t id, const CellAddress& c) {
   verify(flat_[id] == kNotInTree, "particle inserted twice into the cell tree");
   const std::size_t f = flat(c);
-  flat_[id] = f;
+  flat_[id] = static_cast<std::uint32_t>(f);
   address_[id] = c;
-  prev_[id] = none;
-  next_[id] = head_[f];
-  if (head_[f] != none) prev_[head_[f]] = static_cast<std::int32_t>(id);
-  head_[f] = static_cast<std::int32_t>(id);
-  ++counts_[f].own;
+  Members& m = members_[f];
+  if (m.own < Members::kInline) {
+    m.id[m.own] = static_cast<std::int32_t>(id);
+    next_[id] = none;
+  } else {
+    // At the front of the overflow chain, which hangs off the last inline member.
+    const std::int32_t last = m.id[Members::kInline - 1];
+    next_[id] = next_[last];
+    next_[last] = static_cast<std::int32_t>(id);
+  }
+  ++m.own;
   CellAddress up = c;
   for (;;) {
-    ++counts_[flat(up)].subtree;
+    ++subtree_[flat(up)];
     if (up.level == 0) break;
     --up.level;
     for (int a = 0; a < 3; ++a) up.index[a] >>= 1;
@@ -96,16 +102,37 @@ void CellTree::insert(std::uint32_t id, const CellAddress& c) {
 void CellTree::remove(std::uint32_t id) {
   const std::size_t f = flat_[id];
   verify(f != kNotInTree, "particle removed from the cell tree twice");
-  if (prev_[id] != none) {
-    next_[prev_[id]] = next_[id];
+  Members& m = members_[f];
+  const auto me = static_cast<std::int32_t>(id);
+  constexpr int last = Members::kInline - 1;
+  int slot = 0;
+  while (slot < Members::kInline && m.id[slot] != me) ++slot;
+  if (m.own <= Members::kInline) {
+    // All inline: the last member fills the hole.
+    verify(slot < Members::kInline, "particle found in its cell's record");
+    const int end = static_cast<int>(m.own) - 1;
+    m.id[slot] = m.id[end];
+    m.id[end] = none;
+  } else if (slot < Members::kInline) {
+    // The last inline member takes the hole and the chain's first member its slot.
+    const std::int32_t tail = m.id[last];
+    const std::int32_t first = next_[tail];
+    m.id[slot] = tail;
+    m.id[last] = first;
+    next_[tail] = none;
   } else {
-    head_[f] = next_[id];
+    std::int32_t before = m.id[last];
+    while (next_[before] != me) {
+      verify(next_[before] != none, "particle found in its cell's overflow chain");
+      before = next_[before];
+    }
+    next_[before] = next_[id];
   }
-  if (next_[id] != none) prev_[next_[id]] = prev_[id];
-  --counts_[f].own;
+  next_[id] = none;
+  --m.own;
   CellAddress up = address_[id];
   for (;;) {
-    --counts_[flat(up)].subtree;
+    --subtree_[flat(up)];
     if (up.level == 0) break;
     --up.level;
     for (int a = 0; a < 3; ++a) up.index[a] >>= 1;
@@ -114,8 +141,8 @@ void CellTree::remove(std::uint32_t id) {
 }
 
 std::size_t CellTree::memory_bytes() const {
-  return head_.capacity() * sizeof(std::int32_t) + counts_.capacity() * sizeof(Counts) +
-         (next_.capacity() + prev_.capacity()) * sizeof(std::int32_t) + flat_.capacity() * sizeof(std::size_t) +
+  return members_.capacity() * sizeof(Members) + subtree_.capacity() * sizeof(std::uint32_t) +
+         next_.capacity() * sizeof(std::int32_t) + flat_.capacity() * sizeof(std::uint32_t) +
          address_.capacity() * sizeof(CellAddress) + levels_.capacity() * sizeof(Level);
 }
 

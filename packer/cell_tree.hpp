@@ -3,10 +3,13 @@
 /// scheme ... for polydisperse packs"): an octree of uniform grids whose top cells fit the largest
 /// particles and whose levels halve the cell size down to the smallest particles.
 ///
-/// Each particle lives in the deepest cell that can hold it (cell width >= its diameter), in an
-/// intrusive doubly linked list, so that moving a particle is O(1) plus an O(levels) update of the
-/// subtree counts used to skip empty subtrees. Periodic images are not stored: callers enumerate
-/// neighbour cells with wrapped indices and an image shift (see for_each_neighbour_cell).
+/// Each particle lives in the deepest cell that can hold it (cell width >= its diameter). A cell
+/// stores its first three particles in its own 16-byte record (CellTree::Members) and chains any
+/// further ones through a per-particle link, so that a search reads a cell's members from one run
+/// of memory instead of following a list, and moving a particle is O(1) (O(members) past the
+/// third) plus an O(levels) update of the subtree counts used to skip empty subtrees. Periodic
+/// images are not stored: callers enumerate neighbour cells with wrapped indices and an image
+/// shift (see for_each_neighbour_cell).
 #pragma once
 
 #include <array>
@@ -14,6 +17,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "packer/huge_page_allocator.hpp"
 #include "packer/vec3.hpp"
 
 namespace packforge {
@@ -85,9 +89,20 @@ class CellTree {
             lower_.z + (c.index[2] + 1) * lv.cell_size.z};
   }
 
+  /// The own list of one cell. Its first kInline members are in the record, in slots
+  /// 0..min(own, kInline)-1 (unused slots hold none); members past the third, which only dilute
+  /// packs and the deepest level of a wide size distribution have, follow through overflow_next()
+  /// starting from overflow_next(id[kInline - 1]). A row of three neighbour cells is 48 bytes:
+  /// one or two cache lines hold all the ids a search of the row needs.
+  struct alignas(16) Members {
+    static constexpr int kInline = 3;
+    std::int32_t id[kInline] = {none, none, none};
+    std::uint32_t own = 0;  ///< particles in the cell's own list
+  };
+
   /// Puts particle @p id into cell @p c. The particle must not be in the tree.
   void insert(std::uint32_t id, const CellAddress& c);
-  /// Takes particle @p id out of its cell.
+  /// Takes particle @p id out of its cell. The other members may change slots.
   void remove(std::uint32_t id);
   /// Moves particle @p id to cell @p c (remove then insert).
   void move(std::uint32_t id, const CellAddress& c) {
@@ -99,24 +114,28 @@ class CellTree {
   /// True while particle @p id is in the tree.
   bool contains(std::uint32_t id) const { return flat_[id] != kNotInTree; }
 
-  /// Flat index of a cell, for head() and subtree_count().
+  /// Flat index of a cell, for members() and subtree_count().
   std::size_t flat(const CellAddress& c) const {
     const Level& lv = levels_[c.level];
     return lv.first + (static_cast<std::size_t>(c.index[2]) * lv.cells[1] + c.index[1]) * lv.cells[0] +
            c.index[0];
   }
-  /// First particle in a cell's own list, or none.
-  std::int32_t head(std::size_t flat_index) const { return head_[flat_index]; }
-  /// Next particle in the same cell, or none.
-  std::int32_t next(std::uint32_t id) const { return next_[id]; }
+  /// A cell's own list (see Members).
+  const Members& members(std::size_t flat_index) const { return members_[flat_index]; }
+  /// The member after @p id in its cell's overflow chain (see Members), or none.
+  std::int32_t overflow_next(std::uint32_t id) const { return next_[id]; }
+  /// Calls visit(std::uint32_t id) for every particle in a cell's own list, in slot order and then
+  /// along the overflow chain.
+  template <class Visit>
+  void for_each_member(std::size_t flat_index, Visit&& visit) const;
   /// Particles in a cell and all its descendants.
-  std::uint32_t subtree_count(std::size_t flat_index) const { return counts_[flat_index].subtree; }
-  /// Where a cell's list head lies in memory (for prefetching).
-  const void* cell_pointer(std::size_t flat_index) const { return &head_[flat_index]; }
+  std::uint32_t subtree_count(std::size_t flat_index) const { return subtree_[flat_index]; }
+  /// Where a cell's record lies in memory (for prefetching).
+  const void* cell_pointer(std::size_t flat_index) const { return &members_[flat_index]; }
   /// Particles in a cell's own list.
-  std::uint32_t own_count(std::size_t flat_index) const { return counts_[flat_index].own; }
+  std::uint32_t own_count(std::size_t flat_index) const { return members_[flat_index].own; }
   /// Total number of cells over all levels.
-  std::size_t cell_count() const { return head_.size(); }
+  std::size_t cell_count() const { return members_.size(); }
   /// Bytes held by the tree's arrays.
   std::size_t memory_bytes() const;
 
@@ -128,23 +147,30 @@ class CellTree {
   void for_each_neighbour_cell(const CellAddress& c, Visit&& visit) const;
 
  private:
-  static constexpr std::size_t kNotInTree = static_cast<std::size_t>(-1);
+  static constexpr std::uint32_t kNotInTree = static_cast<std::uint32_t>(-1);
   std::vector<Level> levels_;
   Vec3 lower_, edges_;
   std::array<bool, 3> periodic_{};
-  // The list heads apart from the counts: a search of a one-level tree reads only the heads, 4
-  // bytes a cell, so that a row of three neighbour cells mostly lies in one cache line and the
-  // heads of 10^5 cells (400 kB) stay in a core's L2 cache.
-  std::vector<std::int32_t> head_;  // first particle of each cell's own list, or none
-  struct Counts {
-    std::uint32_t own = 0;      // particles in the own list
-    std::uint32_t subtree = 0;  // particles in the cell and its descendants
-  };
-  std::vector<Counts> counts_;
-  std::vector<std::int32_t> next_, prev_;
-  std::vector<std::size_t> flat_;
-  std::vector<CellAddress> address_;
+  // The records apart from the subtree counts: a search of a one-level tree reads only the
+  // records (16 bytes a cell, 1.6 MB for 10^5 cells), and no list links.
+  std::vector<Members, HugePageAllocator<Members>> members_;
+  std::vector<std::uint32_t, HugePageAllocator<std::uint32_t>> subtree_;  // particles in each cell and its descendants
+  // Overflow links (see Members): none except for the third inline member and the overflow members.
+  std::vector<std::int32_t> next_;
+  std::vector<std::uint32_t> flat_;  // each particle's cell, or kNotInTree
+  std::vector<CellAddress, HugePageAllocator<CellAddress>> address_;
 };
+
+template <class Visit>
+void CellTree::for_each_member(std::size_t flat_index, Visit&& visit) const {
+  const Members& m = members_[flat_index];
+  const std::uint32_t inline_count = m.own < Members::kInline ? m.own : Members::kInline;
+  for (std::uint32_t s = 0; s < inline_count; ++s) visit(static_cast<std::uint32_t>(m.id[s]));
+  if (m.own <= Members::kInline) return;
+  for (std::int32_t j = next_[m.id[Members::kInline - 1]]; j != none; j = next_[j]) {
+    visit(static_cast<std::uint32_t>(j));
+  }
+}
 
 template <class Visit>
 void CellTree::for_each_neighbour_cell(const CellAddress& c, Visit&& visit) const {

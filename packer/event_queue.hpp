@@ -9,6 +9,8 @@
 #include <new>
 #include <vector>
 
+#include "packer/huge_page_allocator.hpp"
+
 namespace packforge {
 
 /// One key per particle id 0..n-1, ordered by (time, id) so that ties break deterministically.
@@ -45,6 +47,9 @@ class EventQueue {
     }
     return node(best).id;
   }
+  /// The id at heap node @p node (< size()): node 0 is the top, nodes 1 to 4 its children, which
+  /// hold the likely next events (for prefetching).
+  std::uint32_t id_at(std::uint32_t node) const { return heap_[kPad + node].id; }
   /// The smallest key, in the packer's time units (+infinity on an empty queue).
   double top_time() const;
   /// The key of @p id.
@@ -65,18 +70,6 @@ class EventQueue {
   // Node k is heap_[kPad + k]; its children 4k+1..4k+4 then start at entry 4(k+1) of the
   // line-aligned array, on a line.
   static constexpr std::uint32_t kPad = kArity - 1;
-  static constexpr std::size_t kLine = 64;
-  /// Allocates on cache-line boundaries.
-  template <class T>
-  struct LineAllocator {
-    using value_type = T;
-    LineAllocator() = default;
-    template <class U>
-    LineAllocator(const LineAllocator<U>&) {}
-    T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t{kLine})); }
-    void deallocate(T* p, std::size_t) { ::operator delete(p, std::align_val_t{kLine}); }
-    friend bool operator==(const LineAllocator&, const LineAllocator&) { return true; }
-  };
   Entry& node(std::uint32_t k) { return heap_[kPad + k]; }
   const Entry& node(std::uint32_t k) const { return heap_[kPad + k]; }
   static bool before(const Entry& a, const Entry& b) {
@@ -89,8 +82,9 @@ class EventQueue {
   void sift_up(std::uint32_t k);
   void sift_down(std::uint32_t k);
 
-  std::vector<Entry, LineAllocator<Entry>> heap_;  // kPad entries of padding, then the nodes
-  std::vector<std::uint32_t> slot_;                // slot_[id]: node of id
+  // Line-aligned (huge pages for large queues): kPad entries of padding, then the nodes.
+  std::vector<Entry, HugePageAllocator<Entry>> heap_;
+  std::vector<std::uint32_t, HugePageAllocator<std::uint32_t>> slot_;                // slot_[id]: node of id
 };
 
 }  // namespace packforge

@@ -39,7 +39,7 @@ struct PairQuery {
 /// Up to @c capacity candidates, each a particle id and the periodic image shift to add to its
 /// position, in the order the search met them.
 struct CandidateBatch {
-  static constexpr int capacity = 16;
+  static constexpr int capacity = 32;
   static constexpr int lanes = 4;  ///< the vector kernel reads ids and shifts in groups of this many
   std::uint32_t id[capacity + lanes - 1];
   alignas(32) double shift_x[capacity + lanes - 1];

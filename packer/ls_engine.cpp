@@ -53,6 +53,7 @@ struct LsEngine::Swept {
   Vec3 sphere_centre;
   double sphere_radius = kNever;
   std::uint32_t self = 0;  // i
+  std::uint32_t untested = 0;  // see settle_bound
   PairQuery query;         // i at now, for the batch kernel
   CandidateBatch batch;    // candidates met and not yet tested, in search order
   void bound() {
@@ -171,7 +172,7 @@ void LsEngine::rebuild() {
   for (std::uint32_t i = 0; i < n; ++i) order[i] = i;
   std::sort(order.begin(), order.end(), [&](std::uint32_t x, std::uint32_t y) { return key[x] < key[y]; });
   {
-    std::vector<Body> body(n);
+    Array<Body> body(n);
     std::vector<double> rate(n);
     std::vector<std::uint32_t> external(n);
     std::vector<CellAddress> cells(n);
@@ -270,30 +271,106 @@ double LsEngine::outgrow_event(std::uint32_t i) const {
   return std::max(fit / (2 * rate_[i]) - growth_scale(), 0.0);
 }
 
+// The subtree bounds are those of the search before its candidates were batched by cell: one
+// candidate (other than i) at a time into batches of kOneAtATimeBatch, each tested when full,
+// and a partly filled batch of at least CandidateBatch::lanes tested before a subtree's bound.
+// Which subtrees a bound skips decides which pair events are predicted (an event whose partner
+// later changes course is processed as an invalid event), so to keep the event sequence of a
+// pack exactly what it was, every bound is taken after the same candidates: Swept::untested
+// counts the candidates that search would not have tested yet, and a batch tested early leaves
+// them untested.
+namespace {
+constexpr std::uint32_t kOneAtATimeBatch = 16;
+/// The untested count after @p added more candidates (a full batch is tested before the next).
+std::uint32_t after_adding(std::uint32_t untested, std::uint32_t added) {
+  const std::uint32_t n = untested + added;
+  return n > kOneAtATimeBatch ? (n - 1) % kOneAtATimeBatch + 1 : n;
+}
+}  // namespace
+
 // Inlined into the cell loops: it is the innermost step of every prediction. The candidate goes
-// into the batch unconditionally and is counted unless it is i itself, so that the common case
-// takes no branch.
+// into the batch unconditionally, i itself too (test_batch passes over it), so that the common
+// case takes no branch.
 [[gnu::always_inline]] inline void LsEngine::add_candidate(std::uint32_t j, const Vec3& shift, Swept& best) const {
   CandidateBatch& b = best.batch;
-  if (b.count == CandidateBatch::capacity) test_batch(best);
+  if (b.count == CandidateBatch::capacity) test_batch(best, best.untested);
   b.id[b.count] = j;
   b.shift_x[b.count] = shift.x;
   b.shift_y[b.count] = shift.y;
   b.shift_z[b.count] = shift.z;
-  b.count += j != best.self;
+  ++b.count;
+  best.untested = after_adding(best.untested, j != best.self);
 }
 
-void LsEngine::test_batch(Swept& best) const {
+[[gnu::always_inline]] inline void LsEngine::add_cell(const CellTree::Members& m, const Vec3& shift,
+                                                      Swept& best) const {
+  constexpr int slots = CellTree::Members::kInline;
   CandidateBatch& b = best.batch;
+  if (b.count > CandidateBatch::capacity - slots) test_batch(best, best.untested);
+  // All inline slots are copied and only the members counted: how many a cell holds (0 to 3) is
+  // a coin toss for the branch predictor, a copy of three ids is not. (Unused slots hold none,
+  // which is never i.)
+  std::uint32_t selves = 0;
+  for (int s = 0; s < slots; ++s) {
+    b.id[b.count + s] = static_cast<std::uint32_t>(m.id[s]);
+    b.shift_x[b.count + s] = shift.x;
+    b.shift_y[b.count + s] = shift.y;
+    b.shift_z[b.count + s] = shift.z;
+    selves += static_cast<std::uint32_t>(m.id[s]) == best.self;
+  }
+  const std::uint32_t members = std::min<std::uint32_t>(m.own, slots);
+  b.count += static_cast<int>(members);
+  best.untested = after_adding(best.untested, members - selves);
+  if (m.own > static_cast<std::uint32_t>(slots)) [[unlikely]] {
+    for (std::int32_t j = tree_.overflow_next(static_cast<std::uint32_t>(m.id[slots - 1])); j != CellTree::none;
+         j = tree_.overflow_next(static_cast<std::uint32_t>(j))) {
+      add_candidate(static_cast<std::uint32_t>(j), shift, best);
+    }
+  }
+}
+
+void LsEngine::settle_bound(Swept& best) const {
+  if (best.untested >= CandidateBatch::lanes) {
+    test_batch(best, 0);
+    best.untested = 0;
+  } else {
+    test_batch(best, best.untested);
+  }
+}
+
+void LsEngine::test_batch(Swept& best, std::uint32_t keep) const {
+  CandidateBatch& b = best.batch;
+  // A one-level tree has no subtree bounds: nothing needs to stay untested.
+  if (tree_.levels() == 1) keep = 0;
+  // The last `keep` candidates other than i stay in the batch (i's own entries among them are
+  // dropped: they never win).
+  int split = b.count;
+  for (std::uint32_t left = keep; left > 0 && split > 0;) {
+    --split;
+    left -= b.id[split] != best.self;
+  }
   if (b.count == 0) return;
-  double times[CandidateBatch::capacity + CandidateBatch::lanes - 1];
-  contact_times(body_.data(), best.self, b, best.query, times);
+  constexpr int room = CandidateBatch::capacity + CandidateBatch::lanes - 1;
+  std::uint32_t tail_id[room];
+  double tail_shift[3][room];
+  int tail = 0;
+  for (int k = split; k < b.count; ++k) {
+    if (b.id[k] == best.self) continue;
+    tail_id[tail] = b.id[k];
+    tail_shift[0][tail] = b.shift_x[k];
+    tail_shift[1][tail] = b.shift_y[k];
+    tail_shift[2][tail] = b.shift_z[k];
+    ++tail;
+  }
+  b.count = split;
+  double times[room];
+  if (split > 0) contact_times(body_.data(), best.self, b, best.query, times);
   // In search order, strictly earlier only: the first of equal times wins, as one at a time.
   // Selects, not branches: which candidate improves on the best is unpredictable.
   double earliest = best.time;
   int first = -1;
-  for (int k = 0; k < b.count; ++k) {
-    const bool earlier = times[k] < earliest;
+  for (int k = 0; k < split; ++k) {
+    const bool earlier = (times[k] < earliest) & (b.id[k] != best.self);
     earliest = earlier ? times[k] : earliest;
     first = earlier ? k : first;
   }
@@ -304,7 +381,13 @@ void LsEngine::test_batch(Swept& best) const {
     best.bound();
     __builtin_prefetch(&prediction_[best.partner]);  // its course is recorded with the prediction
   }
-  b.count = 0;
+  for (int k = 0; k < tail; ++k) {
+    b.id[k] = tail_id[k];
+    b.shift_x[k] = tail_shift[0][k];
+    b.shift_y[k] = tail_shift[1][k];
+    b.shift_z[k] = tail_shift[2][k];
+  }
+  b.count = tail;
 }
 
 void LsEngine::scan_cell(std::uint32_t i, const CellAddress& c, const Vec3& shift, bool descend,
@@ -314,9 +397,9 @@ void LsEngine::scan_cell(std::uint32_t i, const CellAddress& c, const Vec3& shif
   if (total == 0) return;
   const std::uint32_t own = tree_.own_count(f);
   if (own == 0 && !descend) return;
-  // A full register's worth of candidates is tested before the next cell's bound, so that the
-  // bound has shrunk with the best event found so far.
-  if (best.batch.count >= CandidateBatch::lanes) test_batch(best);
+  // Candidates are tested before the next cell's bound, so that the bound has shrunk with the
+  // best event found so far (see settle_bound for which).
+  settle_bound(best);
   // Particles in this subtree have centres in the cell and radii <= fit/2 of this level.
   const double reach = best.sphere_radius + 0.5 * tree_.level(c.level).fit;
   if (reach != kNever &&
@@ -324,9 +407,7 @@ void LsEngine::scan_cell(std::uint32_t i, const CellAddress& c, const Vec3& shif
           reach * reach) {
     return;
   }
-  for (std::int32_t j = tree_.head(f); j != CellTree::none; j = tree_.next(static_cast<std::uint32_t>(j))) {
-    add_candidate(static_cast<std::uint32_t>(j), shift, best);
-  }
+  add_cell(tree_.members(f), shift, best);
   if (!descend || total == own || c.level + 1 >= tree_.levels()) return;
   CellAddress child;
   child.level = c.level + 1;
@@ -364,46 +445,39 @@ void LsEngine::scan_neighbourhood(std::uint32_t i, const CellAddress& c, bool de
       ++count[a];
     }
   }
-  // One flat list of the cells (flat index, image shift, list head), so that the candidate loop
-  // below is a single loop. Reading the heads first starts the loads of the first particle of
-  // every neighbour cell before any is tested: the heads are independent loads, and prefetching
-  // the states they name lets those cache misses overlap instead of following one another
-  // through the candidate loop (at N >= 1e4 the load of each candidate's state was the largest
-  // single cost of the search).
+  // One flat list of the cells (flat index, image shift, record), so that the candidate loop
+  // below is a single loop. Every member a record names is prefetched as the record arrives, so
+  // that the loads of all the candidates' states are under way before the first is tested: they
+  // are independent, and at N >= 1e4 they were the largest single cost of the search.
   std::size_t flat[27];
-  Vec3 image[27];
-  std::int32_t head[27];
+  double image[27][3];  // not Vec3, whose zero-initialisation of the array cost a rep stos per search
+  const CellTree::Members* record[27];
   int cells = 0;
   for (int z = 0; z < count[2]; ++z) {
     for (int y = 0; y < count[1]; ++y) {
       for (int x = 0; x < count[0]; ++x) {
         const std::size_t f = lv.first + part[2][z] + part[1][y] + part[0][x];
-        const std::int32_t h = tree_.head(f);
-        __builtin_prefetch(&body_[h < 0 ? i : static_cast<std::uint32_t>(h)]);
+        const CellTree::Members& m = tree_.members(f);
+        for (int s = 0; s < CellTree::Members::kInline; ++s) {
+          const std::int32_t j = m.id[s];
+          __builtin_prefetch(&body_[j < 0 ? i : static_cast<std::uint32_t>(j)]);
+        }
         flat[cells] = f;
-        image[cells] = Vec3{shift[0][x], shift[1][y], shift[2][z]};
-        head[cells] = h;
+        image[cells][0] = shift[0][x];
+        image[cells][1] = shift[1][y];
+        image[cells][2] = shift[2][z];
+        record[cells] = &m;
         ++cells;
       }
     }
   }
-  // And the second of each list (a cell of the particles' own size holds one or two).
-  for (int k = 0; k < cells; ++k) {
-    if (head[k] < 0) continue;
-    const std::int32_t h = tree_.next(static_cast<std::uint32_t>(head[k]));
-    __builtin_prefetch(&body_[h < 0 ? i : static_cast<std::uint32_t>(h)]);
-  }
   // Every particle of the 27 own lists is a candidate: with four candidates to a vector test, a
   // candidate costs less than ruling its cell out by the swept sphere (which is left to the
   // subtrees, where it rules out many particles at once).
-  for (int k = 0; k < cells; ++k) {
-    for (std::int32_t j = head[k]; j != CellTree::none; j = tree_.next(static_cast<std::uint32_t>(j))) {
-      add_candidate(static_cast<std::uint32_t>(j), image[k], best);
-    }
-  }
+  for (int k = 0; k < cells; ++k) add_cell(*record[k], Vec3{image[k][0], image[k][1], image[k][2]}, best);
   if (!descend || c.level + 1 >= tree_.levels()) return;
   for (int k = 0; k < cells; ++k) {
-    if (tree_.subtree_count(flat[k]) == tree_.own_count(flat[k])) continue;
+    if (tree_.subtree_count(flat[k]) == record[k]->own) continue;
     // The cell's address from its flat index on this level.
     const std::size_t local = flat[k] - lv.first;
     const auto nx = static_cast<std::size_t>(lv.cells[0]), ny = static_cast<std::size_t>(lv.cells[1]);
@@ -413,18 +487,19 @@ void LsEngine::scan_neighbourhood(std::uint32_t i, const CellAddress& c, bool de
                                static_cast<int>(local / (nx * ny))};
     // The subtree is ruled out as a whole when the swept sphere cannot reach its box (its
     // particles have centres in the box and radii <= fit/2 of this level).
-    if (best.batch.count >= CandidateBatch::lanes) test_batch(best);
+    settle_bound(best);
     const double reach = best.sphere_radius + 0.5 * lv.fit;
     if (reach != kNever) {
       const CellAddress cell{c.level, {cell_index[0], cell_index[1], cell_index[2]}};
-      if (squared_distance_to_box(best.sphere_centre, tree_.cell_lower(cell) + image[k],
-                                  tree_.cell_upper(cell) + image[k]) > reach * reach) {
+      const Vec3 shift_k{image[k][0], image[k][1], image[k][2]};
+      if (squared_distance_to_box(best.sphere_centre, tree_.cell_lower(cell) + shift_k,
+                                  tree_.cell_upper(cell) + shift_k) > reach * reach) {
         continue;
       }
     }
     for (int octant = 0; octant < 8; ++octant) {
       for (int a = 0; a < 3; ++a) child.index[a] = 2 * cell_index[a] + ((octant >> a) & 1);
-      scan_cell(i, child, image[k], true, best);
+      scan_cell(i, child, Vec3{image[k][0], image[k][1], image[k][2]}, true, best);
     }
   }
 }
@@ -469,7 +544,7 @@ void LsEngine::predict(std::uint32_t i) {
   }
   // Same size and smaller: the 27 neighbours on i's level and their subtrees.
   scan_neighbourhood(i, home, true, best);
-  test_batch(best);
+  test_batch(best, 0);
   Prediction& p = prediction_[i];
   p.kind = best.kind;
   p.aux = best.aux;
@@ -503,14 +578,20 @@ LsEvent LsEngine::step() {
   now_ = std::max(now_, e.time);
   ++events_;
   // The partner's state and both cell addresses are read soon (the addresses first thing in
-  // predict): start those misses now. And those of the likely next event, the runner-up of the
-  // queue (it is next unless this event predicts something earlier): its record, state and
-  // address now, its neighbour cells once the address has arrived (below), so that the next
-  // event finds them in cache instead of waiting on a chain of dependent misses.
+  // predict): start those misses now. The next events are loaded as a pipeline, one dependent
+  // step per event, so that each step's misses overlap this event's work instead of following
+  // one another: the records, states and addresses of the root's children (the next few events),
+  // the neighbour cells of the likely next event, the runner-up (it is next unless this event
+  // predicts something earlier; its address arrived during the last event), and at the end the
+  // candidates' states of the event that is then next (its cells arrived during this one).
   const std::uint32_t likely_next = queue_.runner_up();
-  __builtin_prefetch(&prediction_[likely_next]);
-  __builtin_prefetch(&body_[likely_next]);
-  __builtin_prefetch(&tree_.address(likely_next));
+  prefetch_neighbourhood(likely_next);
+  for (std::uint32_t node = 1; node <= 4 && node < queue_.size(); ++node) {
+    const std::uint32_t k = queue_.id_at(node);
+    __builtin_prefetch(&prediction_[k]);
+    __builtin_prefetch(&body_[k]);
+    __builtin_prefetch(&tree_.address(k));
+  }
   __builtin_prefetch(&tree_.address(e.i));
   if (e.kind == EventKind::pair && e.valid) {
     __builtin_prefetch(&body_[e.j]);
@@ -533,19 +614,37 @@ LsEvent LsEngine::step() {
     case EventKind::none: break;
   }
   if (e.is_collision()) ++collisions_;
-  // The next event's particle: peek reads its prediction, the event its state.
+  // The next event's particle: peek reads its prediction, the event its state, its prediction
+  // its candidates'.
   const std::uint32_t next = queue_.top();
   __builtin_prefetch(&prediction_[next]);
   __builtin_prefetch(&body_[next]);
-  prefetch_neighbourhood(next);
+  if (next == likely_next) {
+    prefetch_candidates(next);
+  } else {
+    prefetch_neighbourhood(next);
+  }
   return e;
 }
 
+CellAddress LsEngine::prediction_cell(std::uint32_t k) const {
+  CellAddress c = tree_.address(k);
+  // A transfer predicts from the cell it enters (about a third of the events at high phi).
+  const Prediction& p = prediction_[k];
+  if (p.kind == EventKind::transfer) {
+    const int axis = p.aux / 2;
+    const int n = tree_.level(c.level).cells[axis];
+    c.index[axis] += (p.aux & 1) ? 1 : -1;
+    c.index[axis] = c.index[axis] < 0 ? c.index[axis] + n : c.index[axis] >= n ? c.index[axis] - n : c.index[axis];
+  }
+  return c;
+}
+
 void LsEngine::prefetch_neighbourhood(std::uint32_t k) const {
-  const CellAddress& c = tree_.address(k);
+  const CellAddress c = prediction_cell(k);
   const CellTree::Level& lv = tree_.level(c.level);
-  // Rows along x are contiguous: the cell before and after the middle one cover each row.
   const auto wrap = [](int m, int n) { return m < 0 ? m + n : m >= n ? m - n : m; };
+  // Rows along x are contiguous: the cell before and after the middle one cover each row.
   for (int dz = -1; dz <= 1; ++dz) {
     const int z = wrap(c.index[2] + dz, lv.cells[2]);
     for (int dy = -1; dy <= 1; ++dy) {
@@ -557,6 +656,26 @@ void LsEngine::prefetch_neighbourhood(std::uint32_t k) const {
       __builtin_prefetch(tree_.cell_pointer(tree_.flat(row)));
       row.index[0] = std::min(c.index[0] + 1, lv.cells[0] - 1);
       __builtin_prefetch(tree_.cell_pointer(tree_.flat(row)));
+    }
+  }
+}
+
+void LsEngine::prefetch_candidates(std::uint32_t k) const {
+  const CellAddress c = prediction_cell(k);
+  const CellTree::Level& lv = tree_.level(c.level);
+  const auto wrap = [](int m, int n) { return m < 0 ? m + n : m >= n ? m - n : m; };
+  for (int dz = -1; dz <= 1; ++dz) {
+    const int z = wrap(c.index[2] + dz, lv.cells[2]);
+    for (int dy = -1; dy <= 1; ++dy) {
+      const int y = wrap(c.index[1] + dy, lv.cells[1]);
+      for (int dx = -1; dx <= 1; ++dx) {
+        const CellAddress cell{c.level, {wrap(c.index[0] + dx, lv.cells[0]), y, z}};
+        const CellTree::Members& m = tree_.members(tree_.flat(cell));
+        for (int s = 0; s < CellTree::Members::kInline; ++s) {
+          const std::int32_t j = m.id[s];
+          __builtin_prefetch(&body_[j < 0 ? k : static_cast<std::uint32_t>(j)]);
+        }
+      }
     }
   }
 }

@@ -15,6 +15,7 @@
 #include "packer/cell_tree.hpp"
 #include "packer/domain.hpp"
 #include "packer/event_queue.hpp"
+#include "packer/huge_page_allocator.hpp"
 #include "packer/ls_candidate_batch.hpp"
 #include "packer/vec3.hpp"
 
@@ -123,6 +124,12 @@ class LsEngine {
   /// Starts loading the cells around particle @p k's home cell on its level (the rows a
   /// prediction of k reads), for a likely next event.
   void prefetch_neighbourhood(std::uint32_t k) const;
+  /// Starts loading the states of the particles in those cells (whose records should have
+  /// arrived), for the next event.
+  void prefetch_candidates(std::uint32_t k) const;
+  /// The cell particle @p k's next prediction searches from: its own, or the one a transfer
+  /// enters.
+  CellAddress prediction_cell(std::uint32_t k) const;
   void advance(std::uint32_t i) {
     body_[i].x += body_[i].v * (now_ - body_[i].t);
     body_[i].t = now_;
@@ -135,8 +142,14 @@ class LsEngine {
   /// Adds candidate @p j (seen through image @p shift) to the search's batch, testing the batch
   /// first when it is full.
   void add_candidate(std::uint32_t j, const Vec3& shift, Swept& best) const;
-  /// Tests the batch's candidates and makes the earliest contact before the best event the best.
-  void test_batch(Swept& best) const;
+  /// Adds the own list of a cell (its record @p m, seen through image @p shift) to the batch.
+  void add_cell(const CellTree::Members& m, const Vec3& shift, Swept& best) const;
+  /// Tests the batch's candidates but the last @p keep other than i (which stay in the batch)
+  /// and makes the earliest contact before the best event the best.
+  void test_batch(Swept& best, std::uint32_t keep) const;
+  /// Tests the candidates the one-at-a-time search would have tested before a subtree's bound
+  /// (see the .cpp).
+  void settle_bound(Swept& best) const;
   double wall_events(std::uint32_t i, const Vec3& position, std::uint8_t& aux) const;
   double transfer_event(std::uint32_t i, std::uint8_t& aux) const;
   double outgrow_event(std::uint32_t i) const;
@@ -161,7 +174,9 @@ class LsEngine {
   // The lazy state of one particle, in one cache line (see LsBody).
   using Body = LsBody;
   std::vector<double> rate_;
-  std::vector<Body> body_;
+  template <class T>
+  using Array = std::vector<T, HugePageAllocator<T>>;  // the arrays every event reads at random
+  Array<Body> body_;
   std::vector<std::uint32_t> external_;  // internal index -> caller's id
   // The one predicted event of each particle (its time is in queue_) and the particle's count of
   // course changes, together: reading an event and checking its partner touch one line each.
@@ -172,7 +187,7 @@ class LsEngine {
     EventKind kind = EventKind::none;
     std::uint8_t aux = 0;              // as LsEvent::aux
   };
-  std::vector<Prediction> prediction_;
+  Array<Prediction> prediction_;
   EventQueue queue_;
   CellTree tree_;
   double kinetic_ = 0;  // running sum of a_i^3 |v_i|^2

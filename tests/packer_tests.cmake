@@ -2,6 +2,7 @@
 # Tests of the Lubachevsky-Stillinger packer (issue 3); included from tests/CMakeLists.txt.
 packforge_test(test_ls_units
   SOURCES unit/test_ls_event_queue.cpp unit/test_ls_collision_time.cpp unit/test_ls_candidate_batch.cpp
+    unit/test_ls_cell_tree.cpp
   LIBS packforge::packer)
 packforge_test(test_ls_oracle
   SOURCES unit/test_ls_oracle.cpp
