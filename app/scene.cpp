@@ -125,7 +125,7 @@ PackingSection read_packing(TableReader t) {
     if (t.has("initial_temperature")) t.fail("initial_temperature", "applies to the T-algorithm only (algorithm = \"T\")");
     p.growth_rate = t.positive("growth_rate", t.number("growth_rate", 1.0));
   }
-  p.jamming_epsilon = t.positive("jamming_epsilon", t.number("jamming_epsilon", 1e-4));
+  p.jamming_epsilon = t.positive("jamming_epsilon", t.number("jamming_epsilon", kDefaultJammingEpsilon));
   if (p.jamming_epsilon >= 1) t.fail("jamming_epsilon", "must be below 1");
   if (auto k = t.count("jamming_passes")) {
     if (*k < 1 || *k > 1000) t.fail("jamming_passes", "must be a whole number of passes from 1 to 1000");

@@ -22,7 +22,7 @@ struct PackingSection {
   GrowthAlgorithm algorithm = GrowthAlgorithm::T;
   double initial_temperature = 1.0;  ///< T0, T-algorithm
   double growth_rate = 1.0;          ///< a, a-algorithm
-  double jamming_epsilon = 1e-4;
+  double jamming_epsilon = kDefaultJammingEpsilon;
   std::uint32_t jamming_passes = 1;  ///< consecutive passes that must meet the criterion
   std::optional<double> target_fraction;
   std::uint64_t seed = 0;

@@ -7,9 +7,12 @@
 ///                         [--note TEXT]
 ///   --scale    multiplies every particle count of the paper (default 0.1: 1,000 instead of 10,000);
 ///              counts below what a box of the size ratio admits are raised to that minimum
-///   --epsilon  jamming criterion of section IV for the a-algorithm packs (default 1e-4)
+///   --epsilon  jamming criterion of section IV for the a-algorithm packs (default 1e-6: the
+///              minimal impulses heat a-algorithm packs, and at 1e-4 an a = 100 pack stopped at
+///              phi 0.52 instead of 0.595; docs/scene-format.md, "How tight a jamming criterion")
 ///   --epsilon-t  the same for the T-algorithm packs of Fig. 5 (default 1e-7, the paper's Fig. 6)
-///   --seconds  wall-clock cap per pack (default 120); a capped pack says so in its row
+///   --seconds  wall-clock cap per pack (default 1200: T0 = 1e9 needs about 360 s at half a core);
+///              a capped pack says so in its row
 ///   --note     a line printed under the title (the commit the packer was built from)
 #include <fmt/format.h>
 
@@ -35,9 +38,9 @@ using namespace packforge;
 struct Settings {
   std::string out = "bench/validation.md";
   double scale = 0.1;
-  double epsilon = 1e-4;
+  double epsilon = 1e-6;
   double epsilon_t = 1e-7;  // Fig. 5/6 of the paper: high T0 needs it (Eq. 9: epsilon ~ (a/c)(1 - rho/rho_j))
-  double seconds = 120;
+  double seconds = 1200;
   std::string note;  // e.g. the commit of the packer the run used
 };
 

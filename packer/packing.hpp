@@ -7,7 +7,7 @@
 ///   PackOptions options{.domain = Domain::periodic_box({100, 100, 100}),
 ///                       .population = population,       // final diameters, species
 ///                       .initial_temperature = 1.0,      // T0 of Eq. (5)
-///                       .jamming_epsilon = 1e-4,
+///                       .jamming_epsilon = 1e-6,
 ///                       .seed = 42};
 ///   // Optional checkpoints: every checkpoint_interval_seconds of run time (at the next
 ///   // resynchronisation point) and when progress.cancelled() turns true.
@@ -45,6 +45,13 @@
 
 namespace packforge {
 
+/// The default jamming criterion epsilon of section IV. Why 1e-6 and not a looser value: a pack
+/// started cold (T0 = 1, or any a-algorithm pack, whose minimal impulses heat it) slows down long
+/// before it is jammed, so 1e-4 stops monodisperse packs at phi 0.54-0.57, below the random
+/// packing range 0.60-0.66 of section V; 1e-6 reaches 0.605-0.615 (1 000-3 000 spheres, T0 = 1)
+/// and 0.617 (a = 1), at 10-15 times the events. Figures: docs/scene-format.md, [packing].
+inline constexpr double kDefaultJammingEpsilon = 1e-6;
+
 struct PackOptions {
   Domain domain = Domain::periodic_box({1, 1, 1});
   LengthUnit unit = LengthUnit::um;
@@ -57,8 +64,8 @@ struct PackOptions {
   double initial_temperature = 1.0;  ///< T0 of Eq. (5), T-algorithm only (> 0)
   double growth_rate = 1.0;          ///< a, a-algorithm only (> 0)
   /// Stop when (phi_i - phi_{i-1}) / phi_i < epsilon over a pass of N collisions; 0 disables it
-  /// (then a target fraction or a limit must stop the run).
-  double jamming_epsilon = 1e-4;
+  /// (then a target fraction or a limit must stop the run). The default is kDefaultJammingEpsilon.
+  double jamming_epsilon = kDefaultJammingEpsilon;
   /// Stop only when this many consecutive passes each meet the jamming criterion; 1 is the seed's
   /// rule (section IV). In polydisperse packs a single slow pass can meet it long before the pack
   /// is jammed (a 6.5:1 bidisperse pack: one pass grew phi by 1.4e-5 at phi 0.729, the passes

@@ -38,6 +38,10 @@ TEST(Scene, MonodisperseByCount) {
   EXPECT_EQ(s.binder.material, "HTPB");
   EXPECT_EQ(s.modes[0].species.properties, *default_material_properties("AP"));
   EXPECT_FALSE(pack_options(s).target_fraction.has_value());  // counts pack until jammed
+  // The scene's default criterion is the packer's, and tight enough for a cold start: at 1e-4 a
+  // T0 = 1 pack stops at phi 0.54-0.57, below the random packing range (docs/scene-format.md).
+  EXPECT_EQ(pack_options(s).jamming_epsilon, PackOptions{}.jamming_epsilon);
+  EXPECT_LE(pack_options(s).jamming_epsilon, 1e-6);
   EXPECT_FALSE(s.stats || s.voxels || s.mesh || s.agglomeration);
 }
 
