@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "packer/compensated_sum.hpp"
@@ -310,14 +311,18 @@ std::uint32_t after_adding(std::uint32_t untested, std::uint32_t added) {
   // All inline slots are copied and only the members counted: how many a cell holds (0 to 3) is
   // a coin toss for the branch predictor, a copy of three ids is not. (Unused slots hold none,
   // which is never i.)
-  std::uint32_t selves = 0;
-  for (int s = 0; s < slots; ++s) {
-    b.id[b.count + s] = static_cast<std::uint32_t>(m.id[s]);
+  // The record is copied whole (its fourth word, the count, lands past the members and is
+  // overwritten or padded), and four shifts per axis, two 16-byte stores each: the batch has
+  // room for them (count <= capacity - 3 here).
+  static_assert(sizeof(CellTree::Members) == 4 * sizeof(std::uint32_t) && slots == 3);
+  std::memcpy(&b.id[b.count], &m, sizeof m);
+  for (int s = 0; s < 4; ++s) {
     b.shift_x[b.count + s] = shift.x;
     b.shift_y[b.count + s] = shift.y;
     b.shift_z[b.count + s] = shift.z;
-    selves += static_cast<std::uint32_t>(m.id[s]) == best.self;
   }
+  std::uint32_t selves = 0;
+  for (int s = 0; s < slots; ++s) selves += static_cast<std::uint32_t>(m.id[s]) == best.self;
   const std::uint32_t members = std::min<std::uint32_t>(m.own, slots);
   b.count += static_cast<int>(members);
   best.untested = after_adding(best.untested, members - selves);
