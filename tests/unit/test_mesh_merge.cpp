@@ -11,7 +11,10 @@
 #include <set>
 
 #include "mesh/gap_policy.hpp"
+#include "mesh/gmsh_backend.hpp"
 #include "mesh/mesh_pack.hpp"
+#include "mesh/mesh_quality.hpp"
+#include "mesh/tet_flips.hpp"
 #include "packer/errors.hpp"
 #include "packer/pack_measures.hpp"
 #include "test_mesh_packs.hpp"
@@ -352,6 +355,59 @@ TEST(GmshMerge, ANeckCircleNearASpherePoleIsCutExactly) {
     }
   }
   EXPECT_TRUE(low && high);
+}
+
+// The sliver removal after the backend (tet_flips) on a merged mesh. Between two particles of one
+// material the contact cap has no triangles (it is no interface), so only the region rule (same
+// material and same particle) keeps a flip from crossing it; the neck circles are edges of
+// interface triangles. Pushed far (target 30 deg, so that it works on most tetrahedra), the flips
+// must leave every face between two regions, every triangle and each particle's volume as they were.
+TEST(GmshMerge, SliverRemovalKeepsContactCapsNeckCirclesAndParticleVolumes) {
+  Pack pack = testing::empty_pack(Domain::rigid_box({7, 4, 4}));
+  pack.add({1.8, 2, 2}, 1.0, 0);
+  pack.add({3.8, 2, 2}, 1.0, 0);  // touches 0: one material, a cap without triangles
+  pack.add({5.4, 2, 2}, 0.6, 1);  // touches 1: the AP/Al contact
+  // Coarse (8 el./circle), so that many tetrahedra at the caps are worth a flip: with the region
+  // rule on materials alone, flips there moved 0.3 % of a particle's volume to its neighbour.
+  const MeshOptions options{.element_size = 1.0, .min_gap = 0.2, .gap_policy = GapPolicy::merge,
+                            .neck_fraction = 0.4, .elements_per_circle = 8};
+  const GapDecision gaps = apply_gap_policy(pack, options);
+  ASSERT_EQ(gaps.necks.size(), 2u);
+  Pack meshed = pack;
+  meshed.centres = gaps.centres;
+  NullProgress progress;
+  const TetMesh before = detail::mesh_with_gmsh(meshed, gaps, options, progress);
+  TetMesh after = before;
+  const FlipReport report = improve_by_flips(after, 30);
+  RecordProperty("flips", std::to_string(report.edge_removals + report.face_flips + report.nodes_inserted));
+  ASSERT_GT(report.edge_removals + report.face_flips, 200u);
+  EXPECT_EQ(measure_quality(after).inverted, 0u);
+  EXPECT_EQ(after.triangles, before.triangles);
+  EXPECT_EQ(after.triangle_tag, before.triangle_tag);
+
+  // Faces between two regions, by their node triples (nodes keep their indices; new nodes lie
+  // inside a region, so on no such face).
+  auto region_faces = [](const TetMesh& mesh) {
+    std::set<std::array<std::uint32_t, 3>> out;
+    for (const auto& [face, particles] : particles_per_face(mesh)) {
+      if (particles.size() == 2) out.insert(face);
+    }
+    return out;
+  };
+  const auto faces_before = region_faces(before);
+  EXPECT_EQ(region_faces(after), faces_before);
+  std::size_t caps = 0;
+  for (const auto& [face, particles] : particles_per_face(before)) caps += particles == std::set<std::int32_t>{0, 1} ? 1 : 0;
+  EXPECT_GT(caps, 10u);
+  std::map<std::int32_t, double> v0, v1;
+  for (std::size_t t = 0; t < before.tets.size(); ++t) v0[before.tet_particle[t]] += tet_volume(before, t);
+  for (std::size_t t = 0; t < after.tets.size(); ++t) v1[after.tet_particle[t]] += tet_volume(after, t);
+  ASSERT_EQ(v1.size(), v0.size());
+  for (const auto& [particle, volume] : v0) EXPECT_NEAR(v1[particle] / volume, 1.0, 1e-10) << particle;
+  for (std::size_t t = 0; t < after.tets.size(); ++t) {
+    const std::int32_t p = after.tet_particle[t];
+    EXPECT_EQ(after.tet_material[t], p < 0 ? 0 : gaps.material[static_cast<std::size_t>(p)]);
+  }
 }
 
 }  // namespace
