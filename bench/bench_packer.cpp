@@ -8,6 +8,7 @@
 ///                                                       bidisperse, periodic cube
 ///   table1 T0 epsilon max_seconds                       the seed's Table I AP distribution in a cylinder
 ///   replay N T0 events_before events_timed state_file   fixed replay for CPU time per event
+///   fingerprint                                         event counts and pack hashes of 7 scenes
 /// max_seconds is a wall-clock cap (default 600).
 ///
 /// replay runs the monodisperse case (epsilon 0, no cap) to the last resynchronisation at or
@@ -17,6 +18,12 @@
 /// peak_rss_kB; the CPU time includes the rebuild at the start and the final validation). The
 /// event sequence after the start depends only on the state, so two builds that replay
 /// identically time the same work.
+///
+/// fingerprint packs seven small scenes (3 000 monodisperse spheres in each domain kind, jammed;
+/// 60 + 4 000 spheres of ratio 6.5 in three kinds, to 3 M events) and prints for each the events,
+/// collisions, phi and a hash of the pack's centres and radii: two builds whose lines agree ran
+/// the same event sequences (a change of search order or pruning shows in the event counts, one
+/// of arithmetic in the hash). It is how a speed change is checked to leave the packs unchanged.
 #include <sys/resource.h>
 
 #include <chrono>
@@ -83,6 +90,60 @@ const std::vector<std::pair<int, double>> kTable1Aluminum = {
     {1065, 20.630}, {1039, 19.065}, {989, 17.620}, {918, 16.285}, {831, 15.050}, {733, 13.910},
     {632, 12.855}, {530, 11.885}};
 
+/// 64-bit FNV-1a over @p bytes, continuing from @p hash.
+std::uint64_t fnv1a(const void* bytes, std::size_t size, std::uint64_t hash) {
+  const auto* b = static_cast<const unsigned char*>(bytes);
+  for (std::size_t k = 0; k < size; ++k) {
+    hash ^= b[k];
+    hash *= 1099511628211ull;
+  }
+  return hash;
+}
+
+/// The fingerprint case (see the file comment). Returns the exit status.
+int fingerprint() {
+  const double mono_volume = 3000 * std::numbers::pi / 6 / 0.5;
+  const double edge = std::cbrt(mono_volume), radius = std::cbrt(mono_volume / (2 * std::numbers::pi));
+  struct Case {
+    const char* name;
+    Domain domain;
+    std::vector<double> diameters;
+    double t0;
+    std::uint64_t max_events;
+  };
+  std::vector<double> bi(60, 6.5);
+  bi.resize(4060, 1.0);
+  double bi_volume = 0;
+  for (double d : bi) bi_volume += std::numbers::pi / 6 * d * d * d;
+  const double bi_edge = std::cbrt(bi_volume / 0.5), bi_radius = std::cbrt(bi_volume / 0.5 / (2 * std::numbers::pi));
+  const std::vector<double> mono(3000, 1.0);
+  const std::vector<Case> cases = {
+      {"mono periodic", Domain::periodic_box({edge, edge, edge}), mono, 1e4, 0},
+      {"mono rigid box", Domain::rigid_box({edge, edge, edge}), mono, 1e4, 0},
+      {"mono cylinder periodic", Domain::cylinder(radius, 2 * radius, CylinderEnds::periodic), mono, 1e4, 0},
+      {"mono cylinder rigid", Domain::cylinder(radius, 2 * radius, CylinderEnds::rigid), mono, 1e4, 0},
+      {"6.5:1 periodic", Domain::periodic_box({bi_edge, bi_edge, bi_edge}), bi, 1e-2, 3000000},
+      {"6.5:1 rigid box", Domain::rigid_box({bi_edge, bi_edge, bi_edge}), bi, 1e-2, 3000000},
+      {"6.5:1 cylinder rigid", Domain::cylinder(bi_radius, 2 * bi_radius, CylinderEnds::rigid), bi, 1e-2, 3000000},
+  };
+  for (const Case& c : cases) {
+    PackOptions o = base_options(c.diameters, c.domain);
+    o.seed = 2024;
+    o.initial_temperature = c.t0;
+    o.jamming_epsilon = 1e-4;
+    o.max_events = c.max_events;
+    NullProgress progress;
+    const PackResult r = pack(o, progress);
+    std::uint64_t hash = 1469598103934665603ull;
+    for (const Vec3& x : r.pack.centres) hash = fnv1a(&x, sizeof x, hash);
+    for (double a : r.pack.radii) hash = fnv1a(&a, sizeof a, hash);
+    std::printf("%-24s events %llu collisions %llu phi %.12f hash %016llx\n", c.name,
+                static_cast<unsigned long long>(r.events), static_cast<unsigned long long>(r.collisions),
+                r.packing_fraction, static_cast<unsigned long long>(hash));
+  }
+  return 0;
+}
+
 /// The replay case (see the file comment). Returns the exit status.
 int replay(std::size_t n, double t0, std::uint64_t before, std::uint64_t timed, const std::string& file) {
   const std::vector<double> d(n, 1.0);
@@ -122,10 +183,11 @@ int main(int argc, char** argv) {
   if (argc < 2) {
     std::fprintf(stderr,
                  "usage: bench_packer mono N T0 eps [seconds] | bi N ratio fines T0 eps [seconds [passes]] | table1 T0 eps seconds"
-                 " | replay N T0 events_before events_timed state_file\n");
+                 " | replay N T0 events_before events_timed state_file | fingerprint\n");
     return 2;
   }
   const std::string what = argv[1];
+  if (what == "fingerprint" && argc == 2) return fingerprint();
   auto arg = [&](int k) { return std::atof(argv[k]); };
   if (what == "replay" && argc == 7) {
     return replay(static_cast<std::size_t>(arg(2)), arg(3), static_cast<std::uint64_t>(arg(4)),
