@@ -590,7 +590,7 @@ LsEvent LsEngine::step() {
   // predicts something earlier; its address arrived during the last event), and at the end the
   // candidates' states of the event that is then next (its cells arrived during this one).
   const std::uint32_t likely_next = queue_.runner_up();
-  prefetch_neighbourhood(likely_next);
+  prefetch_neighbourhood(prediction_cell(likely_next));
   for (std::uint32_t node = 1; node <= 4 && node < queue_.size(); ++node) {
     const std::uint32_t k = queue_.id_at(node);
     __builtin_prefetch(&prediction_[k]);
@@ -625,9 +625,9 @@ LsEvent LsEngine::step() {
   __builtin_prefetch(&prediction_[next]);
   __builtin_prefetch(&body_[next]);
   if (next == likely_next) {
-    prefetch_candidates(next);
+    prefetch_candidates(prediction_cell(next), next);
   } else {
-    prefetch_neighbourhood(next);
+    prefetch_neighbourhood(prediction_cell(next));
   }
   return e;
 }
@@ -645,8 +645,7 @@ CellAddress LsEngine::prediction_cell(std::uint32_t k) const {
   return c;
 }
 
-void LsEngine::prefetch_neighbourhood(std::uint32_t k) const {
-  const CellAddress c = prediction_cell(k);
+void LsEngine::prefetch_neighbourhood(const CellAddress& c) const {
   const CellTree::Level& lv = tree_.level(c.level);
   const auto wrap = [](int m, int n) { return m < 0 ? m + n : m >= n ? m - n : m; };
   // Rows along x are contiguous: the cell before and after the middle one cover each row.
@@ -665,8 +664,7 @@ void LsEngine::prefetch_neighbourhood(std::uint32_t k) const {
   }
 }
 
-void LsEngine::prefetch_candidates(std::uint32_t k) const {
-  const CellAddress c = prediction_cell(k);
+void LsEngine::prefetch_candidates(const CellAddress& c, std::uint32_t k) const {
   const CellTree::Level& lv = tree_.level(c.level);
   const auto wrap = [](int m, int n) { return m < 0 ? m + n : m >= n ? m - n : m; };
   for (int dz = -1; dz <= 1; ++dz) {
@@ -686,7 +684,7 @@ void LsEngine::prefetch_candidates(std::uint32_t k) const {
 }
 
 void LsEngine::do_pair(std::uint32_t i, std::uint32_t j) {
-  prefetch_neighbourhood(j);  // read by j's prediction, after i's
+  prefetch_neighbourhood(tree_.address(j));  // read by j's prediction, after i's
   advance(i);
   advance(j);
   const Vec3 d = model_.domain.minimum_image(body_[j].x - body_[i].x);
