@@ -77,37 +77,42 @@ std::vector<int> add_particle_solids(const GapDecision& decision, const OwnedNec
     // The spheres the necks end on, once each (two owners may end a neck on the same sphere).
     std::map<std::tuple<std::size_t, long long, long long, long long>, Vec3> others;
   };
-  std::vector<int> tags(requests.size());
-  std::map<int, Batch> batches;
+  // gmsh checks each entity a boolean unbinds against every entity bound in the model, so each
+  // boolean costs in proportion to the model's size: a batch's spheres, cylinders and cutters are
+  // added only when its turn comes, and the particles without necks after every batch.
+  std::vector<int> tags(requests.size(), 0);
+  std::map<int, std::vector<std::size_t>> members;  // batch -> request indices
   for (std::size_t k = 0; k < requests.size(); ++k) {
-    const auto& [i, centre] = requests[k];
-    tags[k] = sphere_maker(i, centre, decision.radii[i]);
-    if (necks.of(i).empty()) continue;
-    Batch& b = batches[necks.batch()[i]];
-    b.members.push_back(k);
-    b.spheres.emplace_back(3, tags[k]);
-    for (const Neck* neck : necks.of(i)) {
-      // The cylinder ends inside the other sphere, where it cannot meet another owner's
-      // cylinder ending in that sphere (two necks' axes there are 1.5 (theta_1 + theta_2)
-      // apart at least, plan_merges): e = (sqrt(r^2 - a^2) + 0.7 r) / 2 from its centre, beyond
-      // the circle where it enters the sphere.
-      const double r = decision.radii[neck->other], a = neck->radius, d = norm(neck->axis);
-      const Vec3 stem = neck->axis * ((d - 0.5 * (std::sqrt(r * r - a * a) + 0.7 * r)) / d);
-      b.cylinders.emplace_back(3, gmsh::model::occ::addCylinder(centre.x, centre.y, centre.z, stem.x, stem.y, stem.z, a));
-      // The other sphere where its own copy is (gmsh_geometry: wrapped centre plus whole
-      // periods), bit for bit: the cap the cut leaves must be that copy's surface, and its pole
-      // axis is chosen from its centre.
-      const Vec3 target = centre + neck->axis, home = domain.wrap(decision.centres[neck->other]);
-      long long period[3] = {0, 0, 0};
-      for (int k_axis = 0; k_axis < 3; ++k_axis) {
-        if (periodic[k_axis]) period[k_axis] = std::llround((target[k_axis] - home[k_axis]) / edges[k_axis]);
-      }
-      const Vec3 other = home + Vec3{static_cast<int>(period[0]) * edges.x, static_cast<int>(period[1]) * edges.y,
-                                     static_cast<int>(period[2]) * edges.z};
-      b.others.emplace(std::make_tuple(static_cast<std::size_t>(neck->other), period[0], period[1], period[2]), other);
-    }
+    if (!necks.of(requests[k].particle).empty()) members[necks.batch()[requests[k].particle]].push_back(k);
   }
-  for (auto& [index, b] : batches) {
+  for (const auto& [index, batch_members] : members) {
+    Batch b;
+    b.members = batch_members;
+    for (const std::size_t k : b.members) {
+      const auto& [i, centre] = requests[k];
+      tags[k] = sphere_maker(i, centre, decision.radii[i]);
+      b.spheres.emplace_back(3, tags[k]);
+      for (const Neck* neck : necks.of(i)) {
+        // The cylinder ends inside the other sphere, where it cannot meet another owner's
+        // cylinder ending in that sphere (two necks' axes there are 1.5 (theta_1 + theta_2)
+        // apart at least, plan_merges): e = (sqrt(r^2 - a^2) + 0.7 r) / 2 from its centre, beyond
+        // the circle where it enters the sphere.
+        const double r = decision.radii[neck->other], a = neck->radius, d = norm(neck->axis);
+        const Vec3 stem = neck->axis * ((d - 0.5 * (std::sqrt(r * r - a * a) + 0.7 * r)) / d);
+        b.cylinders.emplace_back(3, gmsh::model::occ::addCylinder(centre.x, centre.y, centre.z, stem.x, stem.y, stem.z, a));
+        // The other sphere where its own copy is (gmsh_geometry: wrapped centre plus whole
+        // periods), bit for bit: the cap the cut leaves must be that copy's surface, and its
+        // pole axis is chosen from its centre.
+        const Vec3 target = centre + neck->axis, home = domain.wrap(decision.centres[neck->other]);
+        long long period[3] = {0, 0, 0};
+        for (int k_axis = 0; k_axis < 3; ++k_axis) {
+          if (periodic[k_axis]) period[k_axis] = std::llround((target[k_axis] - home[k_axis]) / edges[k_axis]);
+        }
+        const Vec3 other = home + Vec3{static_cast<int>(period[0]) * edges.x, static_cast<int>(period[1]) * edges.y,
+                                       static_cast<int>(period[2]) * edges.z};
+        b.others.emplace(std::make_tuple(static_cast<std::size_t>(neck->other), period[0], period[1], period[2]), other);
+      }
+    }
     gmsh::vectorpair fused, cut;
     std::vector<gmsh::vectorpair> map;
     gmsh::model::occ::fuse(b.spheres, b.cylinders, fused, map);
@@ -149,6 +154,10 @@ std::vector<int> add_particle_solids(const GapDecision& decision, const OwnedNec
       }
       tags[b.members[q]] = result[q];
     }
+  }
+  for (std::size_t k = 0; k < requests.size(); ++k) {
+    const auto& [i, centre] = requests[k];
+    if (necks.of(i).empty()) tags[k] = sphere_maker(i, centre, decision.radii[i]);
   }
   return tags;
 }
