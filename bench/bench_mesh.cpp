@@ -6,7 +6,7 @@
 ///
 /// Usage: bench_mesh [SPHERES=500] [PHI=0.4] [H/R_MEAN list, default "1.0 0.7 0.5"]
 /// Environment: BENCH_MESH_CIRCLE=n sets MeshOptions::elements_per_circle (default 16);
-/// BENCH_MESH_GAP=g sets an explicit min_gap (world units); BENCH_MESH_WORST=1 lists the worst
+/// BENCH_MESH_GAP=g sets an explicit min_gap (world units); BENCH_MESH_HXT=1 the HXT volume mesher; BENCH_MESH_WORST=1 lists the worst
 /// elements (where they are: nearest sphere surfaces and faces) and the reflex surface edges;
 /// BENCH_MESH_CSV=FILE appends one CSV row per size (CPU time of mesh_pack, peak RSS, load average).
 #include <sys/resource.h>
@@ -60,6 +60,7 @@ int main(int argc, char** argv) {
     mesh::MeshOptions options{.element_size = h};
     if (const char* n = std::getenv("BENCH_MESH_CIRCLE")) options.elements_per_circle = std::atof(n);
     if (const char* g = std::getenv("BENCH_MESH_GAP")) options.min_gap = std::atof(g);
+    if (std::getenv("BENCH_MESH_HXT")) options.volume_mesher = mesh::VolumeMesher::hxt;
     if (std::getenv("BENCH_MESH_GAPS_ONLY")) {
       // The gap policy alone: how many spheres it moved, and which are still near tangency.
       const double gaps_cpu = cpu_seconds();

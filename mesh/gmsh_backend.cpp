@@ -93,7 +93,8 @@ TetMesh run(const Pack& pack, const GapDecision& decision, const MeshOptions& op
   gmsh::option::setNumber("Mesh.MeshSizeMax", h);
   gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", options.elements_per_circle);
   gmsh::option::setNumber("Mesh.Algorithm", 6);    // Frontal-Delaunay surfaces
-  gmsh::option::setNumber("Mesh.Algorithm3D", 1);  // Delaunay (single-threaded, periodic-safe)
+  // Delaunay (reproducible) or HXT (faster, not reproducible: mesh_options.hpp); one thread each.
+  gmsh::option::setNumber("Mesh.Algorithm3D", options.volume_mesher == VolumeMesher::hxt ? 10 : 1);
   gmsh::option::setNumber("Mesh.Optimize", options.optimize ? 1 : 0);
   gmsh::option::setNumber("Mesh.OptimizeNetgen", 0);  // breaks periodic 3D meshes in 4.8
   gmsh::option::setNumber("Mesh.OptimizeThreshold", 0.3);

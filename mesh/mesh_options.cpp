@@ -20,6 +20,12 @@ GapPolicy parse_gap_policy(std::string_view name) {
   throw ScenarioError("mesh gap_policy must be \"shrink\" or \"merge\", not \"" + std::string(name) + "\"");
 }
 
+VolumeMesher parse_volume_mesher(std::string_view name) {
+  if (name == "delaunay") return VolumeMesher::delaunay;
+  if (name == "hxt") return VolumeMesher::hxt;
+  throw ScenarioError("mesh volume_mesher must be \"delaunay\" or \"hxt\", not \"" + std::string(name) + "\"");
+}
+
 void check_options(const MeshOptions& options) {
   auto positive = [](double v) { return std::isfinite(v) && v > 0; };
   if (!positive(options.element_size)) {

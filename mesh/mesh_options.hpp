@@ -11,6 +11,7 @@ namespace packforge::mesh {
 
 enum class MeshBackend { gmsh, cgal };
 enum class GapPolicy { shrink, merge };
+enum class VolumeMesher { delaunay, hxt };
 
 /// How to mesh a pack. Lengths are in the pack's world unit.
 struct MeshOptions {
@@ -37,6 +38,12 @@ struct MeshOptions {
   double neck_fraction = 0.3;
   /// Elements per 2 pi of a particle's curvature (size = 2 pi r / n, bounded by element_size).
   double elements_per_circle = 16;
+  /// The gmsh backend's 3-D mesher (the CGAL backend ignores it): Delaunay (Mesh.Algorithm3D 1),
+  /// or HXT (10), about 2.2 times faster on packs (500 spheres at 16 el./circle: 19.7 s against
+  /// 43.7 s CPU, 9.7 against 10.8 deg after the sliver removal; bench/README.md) but not
+  /// reproducible: gmsh 4.8's HXT depends on heap addresses, so the same pack gives a slightly
+  /// different mesh from run to run.
+  VolumeMesher volume_mesher = VolumeMesher::delaunay;
   /// Run the backend's optimiser (gmsh: Mesh.Optimize; CGAL: perturb and exude), then the sliver
   /// removal on the finished mesh (tet_flips.hpp).
   bool optimize = true;
@@ -46,6 +53,9 @@ struct MeshOptions {
 MeshBackend parse_backend(std::string_view name);
 /// "shrink" or "merge". @throws ScenarioError naming the value otherwise
 GapPolicy parse_gap_policy(std::string_view name);
+
+/// "delaunay" or "hxt". @throws ScenarioError naming the value otherwise
+VolumeMesher parse_volume_mesher(std::string_view name);
 
 /// Checks option values. @throws ScenarioError naming the option and its value
 void check_options(const MeshOptions& options);

@@ -244,6 +244,29 @@ TEST(GmshBackend, CancelledProgressStops) {
   EXPECT_THROW(mesh_pack(pack, {.element_size = 0.2}, cancel), Cancelled);
 }
 
+// The HXT volume mesher (opt-in, not reproducible) on a periodic pack: the same invariants as
+// the default's (volumes, periodic pairs, no inverted element, the angle after the sliver removal).
+TEST(GmshBackend, TheHxtVolumeMesherKeepsTheInvariants) {
+  const Domain domain = test_domain("periodic_box");
+  const Pack pack = random_pack(domain, 7, 8, 1.2, 2.0);
+  NullProgress progress;
+  const MeshResult result = mesh_pack(pack, {.element_size = 1.5, .volume_mesher = VolumeMesher::hxt}, progress);
+  EXPECT_EQ(result.quality.inverted, 0u);
+  EXPECT_GE(result.quality.min_dihedral_deg, 5.0);
+  double total = 0;
+  for (std::size_t k = 0; k < result.mesh_volumes.size(); ++k) {
+    total += result.mesh_volumes[k];
+    if (result.exact_volumes[k] > 0) {
+      EXPECT_NEAR(result.mesh_volumes[k] / result.exact_volumes[k], 1.0, 0.07) << k;
+    }
+  }
+  EXPECT_NEAR(total / domain.volume(), 1.0, 1e-6);
+  EXPECT_GT(result.mesh.periodic_pairs.size(), 30u);
+  EXPECT_EQ(parse_volume_mesher("hxt"), VolumeMesher::hxt);
+  EXPECT_EQ(parse_volume_mesher("delaunay"), VolumeMesher::delaunay);
+  EXPECT_THROW(parse_volume_mesher("frontal"), ScenarioError);
+}
+
 TEST(GmshBackend, SameInputGivesTheSameMesh) {
   const Pack pack = random_pack(test_domain("periodic_box"), 3, 6, 1.0, 2.0);
   NullProgress progress;
