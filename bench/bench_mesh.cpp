@@ -6,8 +6,9 @@
 ///
 /// Usage: bench_mesh [SPHERES=500] [PHI=0.4] [H/R_MEAN list, default "1.0 0.7 0.5"]
 /// Environment: BENCH_MESH_CIRCLE=n sets MeshOptions::elements_per_circle (default 16);
-/// BENCH_MESH_GAP=g sets an explicit min_gap (world units); BENCH_MESH_HXT=1 the HXT volume mesher; BENCH_MESH_WORST=1 lists the worst
-/// elements (where they are: nearest sphere surfaces and faces) and the reflex surface edges;
+/// BENCH_MESH_GAP=g sets an explicit min_gap (world units); BENCH_MESH_HXT=1 the HXT volume mesher
+/// (MeshOptions::volume_mesher); BENCH_MESH_WORST=1 lists the worst elements (where they are:
+/// nearest sphere surfaces and faces) and the reflex surface edges;
 /// BENCH_MESH_CSV=FILE appends one CSV row per size (CPU time of mesh_pack, peak RSS, load average).
 #include <sys/resource.h>
 

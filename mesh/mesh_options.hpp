@@ -39,10 +39,10 @@ struct MeshOptions {
   /// Elements per 2 pi of a particle's curvature (size = 2 pi r / n, bounded by element_size).
   double elements_per_circle = 16;
   /// The gmsh backend's 3-D mesher (the CGAL backend ignores it): Delaunay (Mesh.Algorithm3D 1),
-  /// or HXT (10), about 2.2 times faster on packs (500 spheres at 16 el./circle: 19.7 s against
-  /// 43.7 s CPU, 9.7 against 10.8 deg after the sliver removal; bench/README.md) but not
-  /// reproducible: gmsh 4.8's HXT depends on heap addresses, so the same pack gives a slightly
-  /// different mesh from run to run.
+  /// or HXT (10), about twice as fast on packs (500 spheres at 16 el./circle: 19.7-22.0 s against
+  /// 43.7 s CPU; bench/README.md) but not reproducible: gmsh 4.8's HXT depends on heap addresses,
+  /// so the same pack gives a different mesh from run to run, and its smallest angle after the
+  /// sliver removal varied (4.1 and 9.7 deg in two runs of that pack, 10.8 with Delaunay).
   VolumeMesher volume_mesher = VolumeMesher::delaunay;
   /// Run the backend's optimiser (gmsh: Mesh.Optimize; CGAL: perturb and exude), then the sliver
   /// removal on the finished mesh (tet_flips.hpp).
