@@ -79,16 +79,17 @@ void CellTree::insert(std::uint32_t id, const CellAddress& c) {
   const std::size_t f = flat(c);
   flat_[id] = static_cast<std::uint32_t>(f);
   address_[id] = c;
+  // Newest first, as the linked list this replaced kept them: the search meets a cell's members
+  // in that order, and the event sequence depends on it (see LsEngine::settle_bound).
   Members& m = members_[f];
-  if (m.own < Members::kInline) {
-    m.id[m.own] = static_cast<std::int32_t>(id);
-    next_[id] = none;
-  } else {
-    // At the front of the overflow chain, which hangs off the last inline member.
-    const std::int32_t last = m.id[Members::kInline - 1];
-    next_[id] = next_[last];
-    next_[last] = static_cast<std::int32_t>(id);
+  next_[id] = none;
+  if (m.own >= static_cast<std::uint32_t>(Members::kInline)) {
+    // The last inline member moves to the front of the chain, which the new last one anchors.
+    next_[m.id[1]] = m.id[2];
   }
+  m.id[2] = m.id[1];
+  m.id[1] = m.id[0];
+  m.id[0] = static_cast<std::int32_t>(id);
   ++m.own;
   CellAddress up = c;
   for (;;) {
@@ -107,20 +108,15 @@ void CellTree::remove(std::uint32_t id) {
   constexpr int last = Members::kInline - 1;
   int slot = 0;
   while (slot < Members::kInline && m.id[slot] != me) ++slot;
-  if (m.own <= Members::kInline) {
-    // All inline: the last member fills the hole.
-    verify(slot < Members::kInline, "particle found in its cell's record");
-    const int end = static_cast<int>(m.own) - 1;
-    m.id[slot] = m.id[end];
-    m.id[end] = none;
-  } else if (slot < Members::kInline) {
-    // The last inline member takes the hole and the chain's first member its slot.
-    const std::int32_t tail = m.id[last];
-    const std::int32_t first = next_[tail];
-    m.id[slot] = tail;
-    m.id[last] = first;
-    next_[tail] = none;
+  if (slot < Members::kInline) {
+    // The members after it move up one slot, the chain's first into the last slot (whose link
+    // then anchors the rest of the chain).
+    const std::int32_t chain = m.own > static_cast<std::uint32_t>(Members::kInline) ? next_[m.id[last]] : none;
+    if (slot < last && m.id[last] != none) next_[m.id[last]] = none;
+    for (int s = slot; s < last; ++s) m.id[s] = m.id[s + 1];
+    m.id[last] = chain;
   } else {
+    verify(m.own > static_cast<std::uint32_t>(Members::kInline), "particle found in its cell's record");
     std::int32_t before = m.id[last];
     while (next_[before] != me) {
       verify(next_[before] != none, "particle found in its cell's overflow chain");

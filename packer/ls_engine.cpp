@@ -151,6 +151,9 @@ void LsEngine::rebuild() {
   layout.max_cells = (one_size ? kCellsPerParticleOneSize : kCellsPerParticle) * static_cast<std::size_t>(n) + 64;
   layout.particles = n;
   layout.top_cell_size = top * best_top_cell_stretch(layout, s);
+  // The old tree goes first: building the new one beside it made the peak memory of a
+  // polydisperse pack (16 cells per particle) two trees.
+  tree_ = CellTree();
   tree_ = CellTree(layout);
   // Renumber the particles in the Morton (Z) order of their top cells, so that the neighbours a
   // search reads lie close in memory: a 3 x 3 x 3 block of cells spans a few short runs of

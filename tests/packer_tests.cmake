@@ -2,7 +2,7 @@
 # Tests of the Lubachevsky-Stillinger packer (issue 3); included from tests/CMakeLists.txt.
 packforge_test(test_ls_units
   SOURCES unit/test_ls_event_queue.cpp unit/test_ls_collision_time.cpp unit/test_ls_candidate_batch.cpp
-    unit/test_ls_cell_tree.cpp
+    unit/test_ls_cell_tree.cpp unit/test_ls_huge_pages.cpp
   LIBS packforge::packer)
 packforge_test(test_ls_oracle
   SOURCES unit/test_ls_oracle.cpp

@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: MIT
 /// @file The cell tree's membership bookkeeping (three members in a cell's record, the rest in an
-/// overflow chain) keeps every cell's own list and subtree count equal to a plain reference
-/// through random inserts, removals and moves, with cells crowded far past three members.
+/// overflow chain) keeps every cell's own list, in the order of the linked list it replaced
+/// (newest first: the packer's event sequence depends on it), and subtree count equal to a plain
+/// reference through random inserts, removals and moves, with cells crowded far past three.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <list>
 #include <map>
 #include <vector>
 
@@ -38,9 +40,14 @@ CellAddress random_cell(const CellTree& tree, Random& random, int cells_per_axis
   return c;
 }
 
-// Every cell's own list and subtree count against the reference placement.
-void expect_matches(const CellTree& tree, const std::vector<int>& where, const std::vector<CellAddress>& cell_of) {
+/// The reference: each cell's members, newest first.
+using Lists = std::map<std::size_t, std::list<std::uint32_t>>;
+
+// Every cell's own list (in order) and subtree count against the reference placement.
+void expect_matches(const CellTree& tree, const std::vector<int>& where, const std::vector<CellAddress>& cell_of,
+                    const Lists& lists) {
   std::map<std::size_t, std::vector<std::uint32_t>> own;
+  for (const auto& [f, list] : lists) own[f].assign(list.begin(), list.end());
   std::map<std::size_t, std::uint32_t> subtree;
   for (std::uint32_t id = 0; id < where.size(); ++id) {
     if (where[id] < 0) {
@@ -48,7 +55,6 @@ void expect_matches(const CellTree& tree, const std::vector<int>& where, const s
       continue;
     }
     ASSERT_TRUE(tree.contains(id));
-    own[tree.flat(cell_of[id])].push_back(id);
     CellAddress up = cell_of[id];
     for (;;) {
       ++subtree[tree.flat(up)];
@@ -60,7 +66,6 @@ void expect_matches(const CellTree& tree, const std::vector<int>& where, const s
   for (std::size_t f = 0; f < tree.cell_count(); ++f) {
     std::vector<std::uint32_t> seen;
     tree.for_each_member(f, [&](std::uint32_t id) { seen.push_back(id); });
-    std::sort(seen.begin(), seen.end());
     const auto it = own.find(f);
     const std::vector<std::uint32_t> expected = it == own.end() ? std::vector<std::uint32_t>{} : it->second;
     ASSERT_EQ(seen, expected) << "cell " << f;
@@ -80,6 +85,7 @@ TEST(LsCellTree, MembershipMatchesReferenceThroughRandomMoves) {
   Random random(11);
   std::vector<int> where(n, -1);  // 1 while in the tree
   std::vector<CellAddress> cell_of(n);
+  Lists lists;
   std::size_t crowded = 0;
   for (int step = 0; step < 6000; ++step) {
     const auto id = static_cast<std::uint32_t>(random.next() % n);
@@ -90,21 +96,25 @@ TEST(LsCellTree, MembershipMatchesReferenceThroughRandomMoves) {
       tree.insert(id, c);
       where[id] = 1;
       cell_of[id] = c;
+      lists[tree.flat(c)].push_front(id);
     } else if (action == 0) {
       tree.remove(id);
       where[id] = -1;
+      lists[tree.flat(cell_of[id])].remove(id);
     } else {
       tree.move(id, c);
+      lists[tree.flat(cell_of[id])].remove(id);
+      lists[tree.flat(c)].push_front(id);
       cell_of[id] = c;
       ASSERT_EQ(tree.address(id).level, c.level);
       ASSERT_EQ(tree.address(id).index, c.index);
     }
     if (step % 97 == 0) {
-      expect_matches(tree, where, cell_of);
+      expect_matches(tree, where, cell_of, lists);
       for (std::size_t f = 0; f < tree.cell_count(); ++f) crowded += tree.own_count(f) > CellTree::Members::kInline;
     }
   }
-  expect_matches(tree, where, cell_of);
+  expect_matches(tree, where, cell_of, lists);
   EXPECT_GT(crowded, 100u);  // the overflow chain was exercised
 }
 
@@ -115,14 +125,19 @@ TEST(LsCellTree, RemovingEveryMemberInAnyOrderEmptiesTheCell) {
   for (std::uint32_t first : {0u, 2u, 4u, 8u}) {
     CellTree tree = three_level_tree(n);
     const CellAddress c{2, {1, 2, 3}};
-    for (std::uint32_t id = 0; id < n; ++id) tree.insert(id, c);
+    Lists lists;
+    for (std::uint32_t id = 0; id < n; ++id) {
+      tree.insert(id, c);
+      lists[tree.flat(c)].push_front(id);
+    }
     std::vector<int> where(n, 1);
     std::vector<CellAddress> cell_of(n, c);
     for (std::uint32_t k = 0; k < n; ++k) {
       const std::uint32_t id = (first + 5 * k) % n;  // 5 is coprime to 9: each id once
       tree.remove(id);
       where[id] = -1;
-      expect_matches(tree, where, cell_of);
+      lists[tree.flat(c)].remove(id);
+      expect_matches(tree, where, cell_of, lists);
     }
     EXPECT_EQ(tree.subtree_count(0), 0u);
   }
