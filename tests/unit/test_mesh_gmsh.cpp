@@ -245,7 +245,8 @@ TEST(GmshBackend, CancelledProgressStops) {
 }
 
 // The HXT volume mesher (opt-in, not reproducible) on a periodic pack: the same invariants as
-// the default's (volumes, periodic pairs, no inverted element, the angle after the sliver removal).
+// the default's (volumes, periodic pairs, no inverted element, the angle after the sliver removal:
+// 13.26 or 13.49 deg in 14 runs).
 TEST(GmshBackend, TheHxtVolumeMesherKeepsTheInvariants) {
   const Domain domain = test_domain("periodic_box");
   const Pack pack = random_pack(domain, 7, 8, 1.2, 2.0);
@@ -253,6 +254,7 @@ TEST(GmshBackend, TheHxtVolumeMesherKeepsTheInvariants) {
   const MeshResult result = mesh_pack(pack, {.element_size = 1.5, .volume_mesher = VolumeMesher::hxt}, progress);
   EXPECT_EQ(result.quality.inverted, 0u);
   EXPECT_GE(result.quality.min_dihedral_deg, 5.0);
+  RecordProperty("min_dihedral_deg", std::to_string(result.quality.min_dihedral_deg));
   double total = 0;
   for (std::size_t k = 0; k < result.mesh_volumes.size(); ++k) {
     total += result.mesh_volumes[k];
