@@ -341,7 +341,9 @@ void LsEngine::settle_bound(Swept& best) const {
   if (best.untested >= CandidateBatch::lanes) {
     test_batch(best, 0);
     best.untested = 0;
-  } else {
+  } else if (best.batch.count > static_cast<int>(best.untested)) {
+    // Only when the batch holds more than the candidates that stay untested (the common case in
+    // a subtree walk is a batch that is all tail, and nothing to do).
     test_batch(best, best.untested);
   }
 }
