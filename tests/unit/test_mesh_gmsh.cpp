@@ -33,6 +33,20 @@ std::map<std::array<std::uint32_t, 3>, std::vector<std::size_t>> face_owners(con
   return owners;
 }
 
+// Each material's mesh volume within 7 % of its exact volume (inscribed polyhedra), the phases
+// filling the domain to 1e-6, and the periodic faces paired.
+void expect_volumes_and_periodic_pairs(const MeshResult& result, const Domain& domain) {
+  double total = 0;
+  for (std::size_t k = 0; k < result.mesh_volumes.size(); ++k) {
+    total += result.mesh_volumes[k];
+    if (result.exact_volumes[k] > 0) {
+      EXPECT_NEAR(result.mesh_volumes[k] / result.exact_volumes[k], 1.0, 0.07) << k;
+    }
+  }
+  EXPECT_NEAR(total / domain.volume(), 1.0, 1e-6);
+  EXPECT_GT(result.mesh.periodic_pairs.size(), 30u);
+}
+
 // Parameter: "BACKEND:DOMAIN".
 class BackendDomains : public ::testing::TestWithParam<std::string> {};
 
@@ -222,15 +236,7 @@ TEST(GmshBackend, WithoutAGapTheDomainIsFragmentedWholeAndStaysConformal) {
   const MeshResult result = mesh_pack(pack, {.element_size = 1.5, .min_gap = 0.0}, progress);
   EXPECT_EQ(result.gaps.min_gap, 0.0);
   EXPECT_EQ(result.quality.inverted, 0u);
-  double total = 0;
-  for (std::size_t k = 0; k < result.mesh_volumes.size(); ++k) {
-    total += result.mesh_volumes[k];
-    if (result.exact_volumes[k] > 0) {
-      EXPECT_NEAR(result.mesh_volumes[k] / result.exact_volumes[k], 1.0, 0.07) << k;
-    }
-  }
-  EXPECT_NEAR(total / domain.volume(), 1.0, 1e-6);
-  EXPECT_GT(result.mesh.periodic_pairs.size(), 30u);
+  expect_volumes_and_periodic_pairs(result, domain);
   std::set<std::int32_t> particles(result.mesh.tet_particle.begin(), result.mesh.tet_particle.end());
   EXPECT_EQ(particles.size(), pack.size() + 1);
 }
@@ -255,15 +261,7 @@ TEST(GmshBackend, TheHxtVolumeMesherKeepsTheInvariants) {
   EXPECT_EQ(result.quality.inverted, 0u);
   EXPECT_GE(result.quality.min_dihedral_deg, 5.0);
   RecordProperty("min_dihedral_deg", std::to_string(result.quality.min_dihedral_deg));
-  double total = 0;
-  for (std::size_t k = 0; k < result.mesh_volumes.size(); ++k) {
-    total += result.mesh_volumes[k];
-    if (result.exact_volumes[k] > 0) {
-      EXPECT_NEAR(result.mesh_volumes[k] / result.exact_volumes[k], 1.0, 0.07) << k;
-    }
-  }
-  EXPECT_NEAR(total / domain.volume(), 1.0, 1e-6);
-  EXPECT_GT(result.mesh.periodic_pairs.size(), 30u);
+  expect_volumes_and_periodic_pairs(result, domain);
   EXPECT_EQ(parse_volume_mesher("hxt"), VolumeMesher::hxt);
   EXPECT_EQ(parse_volume_mesher("delaunay"), VolumeMesher::delaunay);
   EXPECT_THROW(parse_volume_mesher("frontal"), ScenarioError);
