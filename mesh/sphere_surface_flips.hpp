@@ -1,41 +1,19 @@
 // SPDX-License-Identifier: MIT
-/// @file Edge flips that make the surface triangulation of a sphere patch convex (Lawson's
-/// algorithm with the in-sphere-cap test), on the surface alone; the backend makes them in the
-/// finished tetrahedral mesh (tet_flips.hpp make_sphere_patches_convex, tested to give the same
-/// triangles as this form), with the same reflex-edge test.
+/// @file The reflex-edge test of a sphere surface's triangulation: the rule by which
+/// tet_flips.hpp make_sphere_patches_convex makes each particle's surface patches convex.
+///
+/// Why convex: a surface mesher working in a sphere's (u, v) parameter plane leaves some edges
+/// whose two triangles fold outward (the fourth vertex lies outside the plane of the other three).
+/// The four vertices of such a pair lie on the sphere, so their tetrahedron is a sliver in the
+/// binder next to the particle, where no 3D optimiser can remove it (every vertex is a surface
+/// vertex). For points on a sphere the convex triangulation is the Delaunay one, so Lawson's flips
+/// (Lawson 1977; Edelsbrunner, "Geometry and Topology for Mesh Generation", ch. 2) with this test
+/// as the non-Delaunay test end with every edge convex.
 #pragma once
-
-#include <array>
-#include <cstddef>
-#include <cstdint>
-#include <vector>
 
 #include "packer/vec3.hpp"
 
 namespace packforge::mesh {
-
-/// Flips interior edges of a triangulated patch of a sphere surface until no edge is reflex.
-///
-/// Why: a surface mesher working in a sphere's (u, v) parameter plane leaves some edges whose two
-/// triangles fold outward (the fourth vertex lies outside the plane of the other three). The
-/// four vertices of such a pair lie on the sphere, so their tetrahedron is a sliver, and it sits
-/// in the binder next to the particle where no 3D optimiser can remove it (every vertex is a
-/// surface vertex). For points on a sphere the convex triangulation is the Delaunay one
-/// (the circumcircle of a triangle on the sphere is the sphere's intersection with its plane), so
-/// Lawson's flips (Lawson 1977; Edelsbrunner, "Geometry and Topology for Mesh Generation", ch. 2)
-/// with "d outside the plane of abc" as the non-Delaunay test end with every edge convex.
-///
-/// Edges on the patch boundary (used by one triangle) are never flipped; a flip that would fold a
-/// triangle or duplicate an edge is skipped. gmsh 4.8 can take such a surface back only by
-/// re-adding it, at a cost proportional to the whole model per surface (tet_flips.hpp), so the
-/// backend no longer calls this form; it is the reference for the mesh form.
-/// @param nodes coordinates indexed by the triangles' entries, world units
-/// @param triangles the patch, each triangle with its normal (b - a) x (c - a) pointing away from
-///   @p centre; rewritten in place, orientation kept
-/// @param centre the sphere's centre, world units
-/// @return the number of flips made
-std::size_t make_sphere_patch_convex(const std::vector<Vec3>& nodes,
-                                     std::vector<std::array<std::uint32_t, 3>>& triangles, const Vec3& centre);
 
 /// Whether the edge shared by triangles (a, b, c) and (b, a, d), both with outward normals, is
 /// reflex: d lies on the outer side of the plane of (a, b, c), beyond a relative tolerance.

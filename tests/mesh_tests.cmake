@@ -39,10 +39,11 @@ add_test(NAME mesh_keff_uniform_exact
 set_tests_properties(mesh_keff_uniform_exact PROPERTIES FIXTURES_REQUIRED mesh_samples LABELS real_client
   ENVIRONMENT "WM_PROJECT_DIR=/usr/share/openfoam")
 
-packforge_test(test_mesh_gap SOURCES unit/test_mesh_gap.cpp unit/test_mesh_surface.cpp LIBS packforge::mesh)
+packforge_test(test_mesh_gap SOURCES unit/test_mesh_gap.cpp unit/test_mesh_surface.cpp unit/sphere_patch_lawson.cpp
+               LIBS packforge::mesh)
 # The merge gap policy: necks, bodies, and meshes of touching particles with both backends.
 packforge_test(test_mesh_merge SOURCES unit/test_mesh_merge.cpp LIBS packforge::mesh)
-packforge_test(test_mesh_flips SOURCES unit/test_mesh_flips.cpp LIBS packforge::mesh)
+packforge_test(test_mesh_flips SOURCES unit/test_mesh_flips.cpp unit/sphere_patch_lawson.cpp LIBS packforge::mesh)
 
 add_test(NAME mesh_gmsh_read
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/python/mesh_gmsh_read.py ${PACKFORGE_MESH_SAMPLES})

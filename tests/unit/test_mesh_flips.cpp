@@ -19,6 +19,7 @@
 #include "mesh/mesh_pack.hpp"
 #include "mesh/periodic_pairs.hpp"
 #include "mesh/sphere_surface_flips.hpp"
+#include "sphere_patch_lawson.hpp"
 #include "mesh/tet_flips.hpp"
 #include "packer/random.hpp"
 #include "test_mesh_packs.hpp"
@@ -379,7 +380,7 @@ TEST(SpherePatchesInTheMesh, AJitteredPatchGetsTheTrianglesOfTheSurfaceFlips) {
 
   std::vector<Vec3> surface_nodes(mesh.nodes.begin(), mesh.nodes.begin() + inner);
   auto reference = surface;
-  const std::size_t surface_flips = make_sphere_patch_convex(surface_nodes, reference, centre);
+  const std::size_t surface_flips = testing::make_sphere_patch_convex(surface_nodes, reference, centre);
   ASSERT_GT(surface_flips, 10u);
   const ConvexPatchReport report = make_sphere_patches_convex(mesh, patch, {centre});
   EXPECT_GT(report.reflex_before, 10u);

@@ -11,6 +11,7 @@
 #include "mesh/gap_policy.hpp"
 #include "mesh/periodic_nudge.hpp"
 #include "mesh/sphere_surface_flips.hpp"
+#include "sphere_patch_lawson.hpp"
 #include "packer/random.hpp"
 #include "test_mesh_packs.hpp"
 
@@ -53,13 +54,13 @@ TEST(SphereSurfaceFlips, TheValleyDiagonalOfAQuadIsFlipped) {
                                    {0, -t, std::sqrt(1 - t * t)}, {0, t, std::sqrt(1 - t * t)}};
   Triangles triangles = {{0, 1, 3}, {1, 0, 2}};
   ASSERT_EQ(reflex_edges(nodes, triangles), 1u);
-  EXPECT_EQ(make_sphere_patch_convex(nodes, triangles, {0, 0, 0}), 1u);
+  EXPECT_EQ(testing::make_sphere_patch_convex(nodes, triangles, {0, 0, 0}), 1u);
   EXPECT_EQ(reflex_edges(nodes, triangles), 0u);
   for (const auto& f : triangles) {
     EXPECT_GT(dot(cross3(nodes[f[1]] - nodes[f[0]], nodes[f[2]] - nodes[f[0]]), nodes[f[0]]), 0);  // still outward
   }
   // Convex already: nothing to do.
-  EXPECT_EQ(make_sphere_patch_convex(nodes, triangles, {0, 0, 0}), 0u);
+  EXPECT_EQ(testing::make_sphere_patch_convex(nodes, triangles, {0, 0, 0}), 0u);
 }
 
 TEST(SphereSurfaceFlips, AJitteredLatitudeLongitudePatchEndsConvexWithItsBoundaryKept) {
@@ -95,7 +96,7 @@ TEST(SphereSurfaceFlips, AJitteredLatitudeLongitudePatchEndsConvexWithItsBoundar
   const auto boundary = boundary_edges(triangles);
   ASSERT_GT(reflex_edges(nodes, triangles), 20u);
   const std::size_t size = triangles.size();
-  EXPECT_GT(make_sphere_patch_convex(nodes, triangles, centre), 20u);
+  EXPECT_GT(testing::make_sphere_patch_convex(nodes, triangles, centre), 20u);
   EXPECT_EQ(reflex_edges(nodes, triangles), 0u);
   EXPECT_EQ(triangles.size(), size);
   EXPECT_EQ(boundary_edges(triangles), boundary);
