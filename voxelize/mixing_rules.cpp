@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -33,6 +34,13 @@ void check_blend(const std::vector<Phase>& phases) {
   }
 }
 
+/// The smallest and largest conductivity of a blend: the bracket of every mixing rule's answer.
+std::pair<double, double> conductivity_range(const std::vector<Phase>& phases) {
+  const auto [least, most] = std::minmax_element(
+      phases.begin(), phases.end(), [](const Phase& a, const Phase& b) { return a.conductivity < b.conductivity; });
+  return {least->conductivity, most->conductivity};
+}
+
 }  // namespace
 
 double maxwell_garnett(double matrix_conductivity, const std::vector<Phase>& inclusions) {
@@ -49,11 +57,7 @@ double maxwell_garnett(double matrix_conductivity, const std::vector<Phase>& inc
 
 double bruggeman(const std::vector<Phase>& phases) {
   check_blend(phases);
-  double lo = phases.front().conductivity, hi = lo;
-  for (const auto& p : phases) {
-    lo = std::min(lo, p.conductivity);
-    hi = std::max(hi, p.conductivity);
-  }
+  auto [lo, hi] = conductivity_range(phases);
   // The residual sum f_j (k_j - k)/(k_j + 2k) decreases strictly in k, positive at min k_j and
   // negative at max k_j: bisection always converges.
   auto residual = [&](double k) {
@@ -70,11 +74,7 @@ double bruggeman(const std::vector<Phase>& phases) {
 
 Bounds hashin_shtrikman_bounds(const std::vector<Phase>& phases) {
   check_blend(phases);
-  double kmin = phases.front().conductivity, kmax = kmin;
-  for (const auto& p : phases) {
-    kmin = std::min(kmin, p.conductivity);
-    kmax = std::max(kmax, p.conductivity);
-  }
+  const auto [kmin, kmax] = conductivity_range(phases);
   auto bound = [&](double k0) {
     double s = 0;
     for (const auto& p : phases) s += p.fraction / (p.conductivity + 2 * k0);
