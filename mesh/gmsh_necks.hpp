@@ -57,9 +57,13 @@ struct SolidRequest {
 /// that the 3-D fragment shares that cap with the other particle's solid (built by the same
 /// @p sphere_maker, so with the same pole axis), and no surface is tangent to another (tangent
 /// OpenCASCADE booleans are fragile; a touching pair's contact point lies inside the neck).
-/// The booleans run batch by batch (OwnedNecks::batch): gmsh's bookkeeping of each boolean grows
-/// with the model, so one fuse and one cut per particle made the build quadratic (seen: 35 s CPU
-/// for 500 spheres with 457 necks).
+/// The booleans run batch by batch (OwnedNecks::batch), each batch in chunks of a few particles
+/// in a scratch gmsh model whose solids are then imported as BREP: gmsh's bookkeeping of each
+/// boolean grows with the model it runs in, so one fuse and one cut per particle in the pack's
+/// model made the build quadratic (seen: 35 s CPU for 500 spheres with 457 necks; a jammed
+/// 1 000-sphere pack was still in them after 14 minutes). Each neck's cylinder is turned about
+/// its axis so that its seam meets the neck circles far from the spheres' seams (a seam of each
+/// close together on a circle split it into a curve too short to mesh well).
 /// Each solid's volume is checked against its exact value (sphere and owned necks): an
 /// OpenCASCADE boolean can fail without an error and leave a solid unchanged (seen: a cut that
 /// left a neck's cylinder end whole, the other sphere's pole lying on the neck circle).

@@ -10,8 +10,11 @@
 #include <numbers>
 #include <set>
 
+#include <gmsh.h>
+
 #include "mesh/gap_policy.hpp"
 #include "mesh/gmsh_backend.hpp"
+#include "mesh/gmsh_geometry.hpp"
 #include "mesh/mesh_pack.hpp"
 #include "mesh/mesh_quality.hpp"
 #include "mesh/tet_flips.hpp"
@@ -355,6 +358,53 @@ TEST(GmshMerge, ANeckCircleNearASpherePoleIsCutExactly) {
     }
   }
   EXPECT_TRUE(low && high);
+}
+
+// The shortest curve of the OpenCASCADE model that gmsh_backend builds for @p pack under
+// @p options, lines (a short neck's wall seam) and degenerate curves (sphere poles) left out,
+// world units.
+double shortest_curved_curve(const Pack& pack, const MeshOptions& options) {
+  const GapDecision decision = apply_gap_policy(pack, options);
+  Pack meshed = pack;
+  meshed.centres = decision.centres;
+  gmsh::initialize(0, nullptr, false);
+  gmsh::option::setNumber("General.Terminal", 0);
+  gmsh::model::add("pack");
+  const double tol = 1e-7 * pack.domain.edge_lengths().x;
+  gmsh::option::setNumber("Geometry.Tolerance", tol);
+  NullProgress progress;
+  detail::build_pack_geometry(meshed, decision, 100 * tol, progress);
+  gmsh::vectorpair curves;
+  gmsh::model::getEntities(curves, 1);
+  double shortest = 1e300;
+  for (const auto& [dim, tag] : curves) {
+    std::string type;
+    gmsh::model::getType(1, tag, type);
+    double length = 0;
+    gmsh::model::occ::getMass(1, tag, length);
+    if (type != "Line" && length > 1e-9) shortest = std::min(shortest, length);
+  }
+  gmsh::finalize();
+  return shortest;
+}
+
+TEST(GmshMerge, ANeckCylinderSeamKeepsClearOfTheSphereSeams) {
+  // OpenCASCADE splits a neck's circle where the cylinder's seam line meets it and where the
+  // sphere's seam meridian crosses it. The cylinder's seam direction follows from its axis alone
+  // (perpendicular to it, in the coordinate plane across its smallest component), and a sphere
+  // whose pole is z has its seam in the plane y = c_y on the side +x. The owner here keeps pole z
+  // (x and y walls 1.5 from its centre) and its neck axis runs 7e-5 rad off the plane y = c_y,
+  // almost along +x: both seams met its neck circle within 1e-4 of each other (on the jammed
+  // 250-sphere pack, 0.0016 apart on a circle of radius 7.1: 0.63 deg tetrahedra).
+  const MeshOptions options{.element_size = 0.5, .min_gap = 0.05, .gap_policy = GapPolicy::merge,
+                            .neck_fraction = 0.3, .elements_per_circle = 12};
+  for (const double tilt : {0.05, -0.05}) {
+    const Vec3 u = Vec3{std::cos(tilt), 7e-5, std::sin(tilt)} * (1.0 / std::hypot(1.0, 7e-5));
+    Pack pack = testing::empty_pack(Domain::rigid_box({8, 8, 8}));
+    pack.add({1.5, 1.5, 4}, 1.0, 0);
+    pack.add(Vec3{1.5, 1.5, 4} + u * 2.0, 1.0, 0);
+    EXPECT_GT(shortest_curved_curve(pack, options), 0.1 * 0.3) << "tilt " << tilt;
+  }
 }
 
 // The sliver removal after the backend (tet_flips) on a merged mesh. Between two particles of one
