@@ -588,14 +588,11 @@ LsEvent LsEngine::step() {
   now_ = std::max(now_, e.time);
   ++events_;
   // The partner's state and both cell addresses are read soon (the addresses first thing in
-  // predict): start those misses now. The next events are loaded as a pipeline, one dependent
-  // step per event, so that each step's misses overlap this event's work instead of following
-  // one another: the records, states and addresses of the root's children (the next few events),
-  // the neighbour cells of the likely next event, the runner-up (it is next unless this event
-  // predicts something earlier; its address arrived during the last event), and at the end the
-  // candidates' states of the event that is then next (its cells arrived during this one).
-  const std::uint32_t likely_next = queue_.runner_up();
-  prefetch_neighbourhood(prediction_cell(likely_next));
+  // predict): start those misses now, and those of the root's children (the next few events:
+  // prediction, state and address). A pipeline that also prefetched the next events' cell
+  // records and candidates (from 632867c) never ran: its helpers only loaded and prefetched, GCC
+  // took them for pure functions and dropped the calls, whose results were unused. Made to run
+  // (always inlined) it was no faster at N = 1e5 (bench/README.md, packer session 6).
   for (std::uint32_t node = 1; node <= 4 && node < queue_.size(); ++node) {
     const std::uint32_t k = queue_.id_at(node);
     __builtin_prefetch(&prediction_[k]);
@@ -624,72 +621,14 @@ LsEvent LsEngine::step() {
     case EventKind::none: break;
   }
   if (e.is_collision()) ++collisions_;
-  // The next event's particle: peek reads its prediction, the event its state, its prediction
-  // its candidates'.
+  // The next event's particle: peek reads its prediction, the event its state.
   const std::uint32_t next = queue_.top();
   __builtin_prefetch(&prediction_[next]);
   __builtin_prefetch(&body_[next]);
-  if (next == likely_next) {
-    prefetch_candidates(prediction_cell(next), next);
-  } else {
-    prefetch_neighbourhood(prediction_cell(next));
-  }
   return e;
 }
 
-CellAddress LsEngine::prediction_cell(std::uint32_t k) const {
-  CellAddress c = tree_.address(k);
-  // A transfer predicts from the cell it enters (about a third of the events at high phi).
-  const Prediction& p = prediction_[k];
-  if (p.kind == EventKind::transfer) {
-    const int axis = p.aux / 2;
-    const int n = tree_.level(c.level).cells[axis];
-    c.index[axis] += (p.aux & 1) ? 1 : -1;
-    c.index[axis] = c.index[axis] < 0 ? c.index[axis] + n : c.index[axis] >= n ? c.index[axis] - n : c.index[axis];
-  }
-  return c;
-}
-
-void LsEngine::prefetch_neighbourhood(const CellAddress& c) const {
-  const CellTree::Level& lv = tree_.level(c.level);
-  const auto wrap = [](int m, int n) { return m < 0 ? m + n : m >= n ? m - n : m; };
-  // Rows along x are contiguous: the cell before and after the middle one cover each row.
-  for (int dz = -1; dz <= 1; ++dz) {
-    const int z = wrap(c.index[2] + dz, lv.cells[2]);
-    for (int dy = -1; dy <= 1; ++dy) {
-      const int y = wrap(c.index[1] + dy, lv.cells[1]);
-      CellAddress row = c;
-      row.index[1] = y;
-      row.index[2] = z;
-      row.index[0] = std::max(c.index[0] - 1, 0);
-      __builtin_prefetch(tree_.cell_pointer(tree_.flat(row)));
-      row.index[0] = std::min(c.index[0] + 1, lv.cells[0] - 1);
-      __builtin_prefetch(tree_.cell_pointer(tree_.flat(row)));
-    }
-  }
-}
-
-void LsEngine::prefetch_candidates(const CellAddress& c, std::uint32_t k) const {
-  const CellTree::Level& lv = tree_.level(c.level);
-  const auto wrap = [](int m, int n) { return m < 0 ? m + n : m >= n ? m - n : m; };
-  for (int dz = -1; dz <= 1; ++dz) {
-    const int z = wrap(c.index[2] + dz, lv.cells[2]);
-    for (int dy = -1; dy <= 1; ++dy) {
-      const int y = wrap(c.index[1] + dy, lv.cells[1]);
-      for (int dx = -1; dx <= 1; ++dx) {
-        const CellAddress cell{c.level, {wrap(c.index[0] + dx, lv.cells[0]), y, z}};
-        const CellTree::Members& m = tree_.members(tree_.flat(cell));
-        for (int s = 0; s < CellTree::Members::kInline; ++s) {
-          const std::int32_t j = m.id[s];
-          __builtin_prefetch(&body_[j < 0 ? k : static_cast<std::uint32_t>(j)]);
-        }
-      }
-    }
-  }
-}
-
 void LsEngine::do_pair(std::uint32_t i, std::uint32_t j) {
-  prefetch_neighbourhood(tree_.address(j));  // read by j's prediction, after i's
   advance(i);
   advance(j);
   const Vec3 d = model_.domain.minimum_image(body_[j].x - body_[i].x);

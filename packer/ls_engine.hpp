@@ -121,15 +121,6 @@ class LsEngine {
   /// size classes best (see the .cpp), at growth scale @p s.
   double best_top_cell_stretch(const CellTree::Layout& layout, double s) const;
   void predict(std::uint32_t i);
-  /// Starts loading the records of the 27 cells around @p c on its level (the rows a prediction
-  /// from @p c reads), for a likely next prediction.
-  void prefetch_neighbourhood(const CellAddress& c) const;
-  /// Starts loading the states of the particles in the cells around @p c (whose records should
-  /// have arrived), for particle @p k's prediction.
-  void prefetch_candidates(const CellAddress& c, std::uint32_t k) const;
-  /// The cell particle @p k's next prediction searches from: its own, or the one a transfer
-  /// enters.
-  CellAddress prediction_cell(std::uint32_t k) const;
   void advance(std::uint32_t i) {
     body_[i].x += body_[i].v * (now_ - body_[i].t);
     body_[i].t = now_;
