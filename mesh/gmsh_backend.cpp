@@ -15,6 +15,7 @@
 #include "packer/errors.hpp"
 #include "mesh/gap_sizing.hpp"
 #include "mesh/gmsh_geometry.hpp"
+#include "mesh/gmsh_necks.hpp"
 #include "mesh/tet_flips.hpp"
 
 namespace packforge::mesh::detail {
@@ -171,8 +172,19 @@ TetMesh run(const Pack& pack, const GapDecision& decision, const MeshOptions& op
   // Thin gaps: a size callback (O(1) per query through a hash grid; thousands of gmsh Ball fields
   // under a Min field made every size query linear in the number of gaps).
   const GapSizing sizing(pack, decision, h);
-  gmsh::model::mesh::setSizeCallback(
-      [&sizing](int, int, double x, double y, double z) { return sizing.size_at({x, y, z}); });
+  if (decision.necks.empty()) {
+    gmsh::model::mesh::setSizeCallback(
+        [&sizing](int, int, double x, double y, double z) { return sizing.size_at({x, y, z}); });
+  } else {
+    // Merged necks: gmsh's curvature rule would size each neck's wall and circles by their
+    // small radius; the caps keep the rule on the spheres (gmsh_necks.hpp).
+    gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
+    gmsh::model::mesh::setSizeCallback(
+        [&sizing, caps = NeckAwareCurvatureSizes(options.elements_per_circle, h)](int dim, int tag, double x, double y,
+                                                                                  double z) {
+          return std::min(sizing.size_at({x, y, z}), caps.at(dim, tag));
+        });
+  }
   check_cancel(progress);
   progress.update(0.15, "meshing surfaces");
   gmsh::model::mesh::generate(2);

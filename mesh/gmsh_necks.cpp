@@ -357,4 +357,71 @@ std::vector<int> add_particle_solids(const GapDecision& decision, const OwnedNec
   return tags;
 }
 
+namespace {
+
+long long entity_key(int dim, int tag) { return static_cast<long long>(dim) * (1LL << 32) + tag; }
+
+// The largest curvature of a curve or surface at the middle of its parameter range, 1 / world
+// units (0 where flat or straight).
+double curvature_at_middle(int dim, int tag) {
+  std::vector<double> low, high;
+  gmsh::model::getParametrizationBounds(dim, tag, low, high);
+  std::vector<double> middle(low.size());
+  for (std::size_t k = 0; k < low.size(); ++k) middle[k] = 0.5 * (low[k] + high[k]);
+  if (dim == 1) {
+    std::vector<double> kappa;
+    gmsh::model::getCurvature(1, tag, middle, kappa);
+    return kappa.empty() ? 0.0 : std::abs(kappa[0]);
+  }
+  std::vector<double> kmax, kmin, dmax, dmin;
+  gmsh::model::getPrincipalCurvatures(tag, middle, kmax, kmin, dmax, dmin);
+  return kmax.empty() ? 0.0 : std::max(std::abs(kmax[0]), kmin.empty() ? 0.0 : std::abs(kmin[0]));
+}
+
+}  // namespace
+
+NeckAwareCurvatureSizes::NeckAwareCurvatureSizes(double elements_per_circle, double element_size)
+    : element_size_(element_size) {
+  auto cap_from = [&](double kappa, double segments) {
+    return kappa > 0 ? std::min(element_size, 2 * std::numbers::pi / (kappa * segments)) : element_size;
+  };
+  gmsh::vectorpair surfaces, curves, points;
+  gmsh::model::getEntities(surfaces, 2);
+  gmsh::model::getEntities(curves, 1);
+  gmsh::model::getEntities(points, 0);
+  for (const auto& [dim, tag] : surfaces) {
+    std::string type;
+    gmsh::model::getType(2, tag, type);
+    if (type == "Plane" || type == "Cylinder") continue;
+    caps_[entity_key(2, tag)] = cap_from(curvature_at_middle(2, tag), elements_per_circle);
+  }
+  for (const auto& [dim, tag] : curves) {
+    std::string type;
+    gmsh::model::getType(1, tag, type);
+    if (type == "Line") continue;
+    std::vector<int> up, down;
+    gmsh::model::getAdjacencies(1, tag, up, down);
+    bool on_neck = false;
+    for (int s : up) {
+      std::string surface_type;
+      gmsh::model::getType(2, s, surface_type);
+      on_neck = on_neck || surface_type == "Cylinder";
+    }
+    caps_[entity_key(1, tag)] =
+        cap_from(curvature_at_middle(1, tag), on_neck ? neck_circle_segments(elements_per_circle) : elements_per_circle);
+  }
+  for (const auto& [dim, tag] : points) {
+    std::vector<int> up, down;
+    gmsh::model::getAdjacencies(0, tag, up, down);
+    double cap = element_size;
+    for (int c : up) cap = std::min(cap, at(1, c));
+    caps_[entity_key(0, tag)] = cap;
+  }
+}
+
+double NeckAwareCurvatureSizes::at(int dim, int tag) const {
+  const auto it = caps_.find(entity_key(dim, tag));
+  return it == caps_.end() ? element_size_ : it->second;
+}
+
 }  // namespace packforge::mesh::detail

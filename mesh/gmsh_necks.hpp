@@ -3,8 +3,10 @@
 /// the necks it owns, less the spheres those necks end on. Internal to packforge::mesh.
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <functional>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -77,5 +79,36 @@ struct SolidRequest {
 std::vector<int> add_particle_solids(const GapDecision& decision, const OwnedNecks& necks,
                                      const std::vector<SolidRequest>& requests, const Domain& domain,
                                      const std::function<int(std::size_t, const Vec3&, double)>& sphere_maker);
+
+/// Mesh size caps per entity of the synchronized model for a merged pack, in place of gmsh's
+/// curvature rule (Mesh.MeshSizeFromCurvature: size 2 pi / (kappa N) on every curved entity).
+/// That rule gives each neck's circles and wall 2 pi a / N with a ~ 0.3 r, three times finer than
+/// the spheres and finer than the gap size there (GapSizing: about 2 (g + a^2 / (2 r_red))), and
+/// the binder groove round every neck was meshed at that size (RSA 80 spheres, 61 necks:
+/// 194 k tetrahedra; with the wall alone left uncapped 192 k, with the circles coarsened as
+/// below 122 k). Here every curved surface but a neck's wall (a cylinder: no cap) keeps
+/// 2 pi R / N, every curved curve but the neck circles (the curves of a cylinder face) too, and a
+/// neck circle gets 2 pi a / n_neck with n_neck = max(8, 2 N / 3) (neck_circle_segments): the
+/// inscribed polygon's area error, (2 pi / n)^2 / 6 to leading order, is 2.25 times a great
+/// circle's at N (10 % of a contact cap at N = 12, 2.6 % at N = 24). The gap size still applies
+/// everywhere. A point takes the least cap of its curves; volumes, planes and lines have none.
+class NeckAwareCurvatureSizes {
+ public:
+  /// Segments shown to a neck's circle at @p elements_per_circle: max(8, 2 N / 3).
+  static double neck_circle_segments(double elements_per_circle) {
+    return std::max(8.0, 2.0 * elements_per_circle / 3.0);
+  }
+
+  /// Reads every curve, surface and point of gmsh's current (synchronized) model.
+  /// @param elements_per_circle N of the curvature rule
+  /// @param element_size h, the largest size, world units
+  NeckAwareCurvatureSizes(double elements_per_circle, double element_size);
+  /// The cap on the size at entity (@p dim, @p tag), world units (element_size where none).
+  double at(int dim, int tag) const;
+
+ private:
+  std::unordered_map<long long, double> caps_;  // key dim * 2^32 + tag
+  double element_size_;
+};
 
 }  // namespace packforge::mesh::detail

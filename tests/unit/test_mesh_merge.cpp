@@ -15,6 +15,7 @@
 #include "mesh/gap_policy.hpp"
 #include "mesh/gmsh_backend.hpp"
 #include "mesh/gmsh_geometry.hpp"
+#include "mesh/gmsh_necks.hpp"
 #include "mesh/mesh_pack.hpp"
 #include "mesh/mesh_quality.hpp"
 #include "mesh/tet_flips.hpp"
@@ -404,6 +405,33 @@ TEST(GmshMerge, ANeckCylinderSeamKeepsClearOfTheSphereSeams) {
     pack.add({1.5, 1.5, 4}, 1.0, 0);
     pack.add(Vec3{1.5, 1.5, 4} + u * 2.0, 1.0, 0);
     EXPECT_GT(shortest_curved_curve(pack, options), 0.1 * 0.3) << "tilt " << tilt;
+  }
+}
+
+TEST(GmshMerge, NeckCirclesGetTwoThirdsOfTheSpheresElementsPerCircle) {
+  // gmsh's curvature rule would divide a neck's circle (radius a = 0.5 here) into N = 12 segments
+  // like a great circle of the unit sphere, and mesh the groove round it that finely; the merge
+  // caps give it max(8, 2 N / 3) = 8 (the gap size there, 2 a^2 / 2 = 0.5, is h). Both circles:
+  // on the owner's sphere at x = 2 + sqrt(1 - a^2), on the other's at 4 - sqrt(1 - a^2).
+  Pack pack = testing::empty_pack(Domain::rigid_box({6, 4, 4}));
+  pack.add({2, 2, 2}, 1.0, 0);
+  pack.add({4, 2, 2}, 1.0, 0);
+  NullProgress progress;
+  const MeshOptions options{.element_size = 0.5, .min_gap = 0.2, .gap_policy = GapPolicy::merge,
+                            .neck_fraction = 0.5, .elements_per_circle = 12};
+  const MeshResult result = mesh_pack(pack, options, progress);
+  ASSERT_EQ(result.gaps.necks.size(), 1u);
+  EXPECT_EQ(result.quality.inverted, 0u);
+  EXPECT_EQ(detail::NeckAwareCurvatureSizes::neck_circle_segments(12), 8.0);
+  const double a = 0.5, along = std::sqrt(1 - a * a);
+  for (const double x : {2 + along, 4 - along}) {
+    std::size_t on_circle = 0;
+    for (const Vec3& p : result.mesh.nodes) {
+      on_circle += std::abs(p.x - x) < 1e-6 && std::abs(std::hypot(p.y - 2, p.z - 2) - a) < 1e-6 ? 1 : 0;
+    }
+    // 8 segments, and the circle's vertices (where the seams meet it) may split one or two.
+    EXPECT_GE(on_circle, 8u) << "circle at x = " << x;
+    EXPECT_LE(on_circle, 10u) << "circle at x = " << x;
   }
 }
 
