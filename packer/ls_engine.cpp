@@ -459,6 +459,15 @@ void LsEngine::scan_neighbourhood(std::uint32_t i, const CellAddress& c, bool de
   // below is a single loop. Every member a record names is prefetched as the record arrives, so
   // that the loads of all the candidates' states are under way before the first is tested: they
   // are independent, and at N >= 1e4 they were the largest single cost of the search.
+  // The records are requested all at once first: the loop below spends ~25 instructions a cell,
+  // so while the core waits for the first row's record it cannot reach the later rows' loads
+  // (they queue behind a full reorder buffer), and the records arrived in two or three waits
+  // instead of one. (At N = 1e5 the wait for the first record was 18 % of all time.)
+  for (int z = 0; z < count[2]; ++z) {
+    for (int y = 0; y < count[1]; ++y) {
+      for (int x = 0; x < count[0]; ++x) __builtin_prefetch(&tree_.members(lv.first + part[2][z] + part[1][y] + part[0][x]));
+    }
+  }
   std::size_t flat[27];
   double image[27][3];  // not Vec3, whose zero-initialisation of the array cost a rep stos per search
   const CellTree::Members* record[27];
