@@ -7,7 +7,8 @@
 /// Usage: bench_mesh [SPHERES=500] [PHI=0.4] [H/R_MEAN list, default "1.0 0.7 0.5"]
 /// Environment: BENCH_MESH_CIRCLE=n sets MeshOptions::elements_per_circle (default 16);
 /// BENCH_MESH_GAP=g sets an explicit min_gap (world units); BENCH_MESH_HXT=1 the HXT volume mesher
-/// (MeshOptions::volume_mesher); BENCH_MESH_WORST=1 lists the worst elements (where they are:
+/// (MeshOptions::volume_mesher); BENCH_MESH_GRADING=g sets MeshOptions::interface_grading (0: sizes
+/// extended from the surfaces, the behaviour before session 6); BENCH_MESH_WORST=1 lists the worst elements (where they are:
 /// nearest sphere surfaces and faces) and the reflex surface edges;
 /// BENCH_MESH_CSV=FILE appends one CSV row per size (CPU time of mesh_pack, peak RSS, load average).
 #include <sys/resource.h>
@@ -62,6 +63,7 @@ int main(int argc, char** argv) {
     if (const char* n = std::getenv("BENCH_MESH_CIRCLE")) options.elements_per_circle = std::atof(n);
     if (const char* g = std::getenv("BENCH_MESH_GAP")) options.min_gap = std::atof(g);
     if (std::getenv("BENCH_MESH_HXT")) options.volume_mesher = mesh::VolumeMesher::hxt;
+    if (const char* g = std::getenv("BENCH_MESH_GRADING")) options.interface_grading = std::atof(g);
     if (std::getenv("BENCH_MESH_GAPS_ONLY")) {
       // The gap policy alone: how many spheres it moved, and which are still near tangency.
       const double gaps_cpu = cpu_seconds();
@@ -94,7 +96,7 @@ int main(int argc, char** argv) {
     const mesh::FlipReport& slivers = r.flips;
     std::printf("# CPU by stage (s): gap policy + geometry + periodic %.1f, surfaces %.1f, convex patches %.1f, volumes %.1f, "
                 "copy-out %.1f, slivers + quality %.1f\n",
-                stage_geometry, stage_surface, stage_convex, stage_volume, stage_copy, stage_slivers);
+                stage_geometry, stage_surface, stage_convex, stage_volume, stage_copy, stage_slivers, options.interface_grading);
     std::printf("# slivers: %zu below 12 deg, %zu edge removals, %zu 2-3 flips, %zu nodes inserted, %zu left; min dihedral %.3f -> "
                 "%.3f deg\n",
                 slivers.candidates, slivers.edge_removals, slivers.face_flips, slivers.nodes_inserted, slivers.remaining,
@@ -120,17 +122,17 @@ int main(int argc, char** argv) {
                           "peak_rss_mb,ap_volume_error,al_volume_error,binder_volume_error,interface_area_error,"
                           "min_dihedral_deg,min_radius_ratio,inverted,load_average_1min,min_dihedral_backend_deg,edge_removals,"
                           "face_flips,nodes_inserted,stuck,cpu_geometry_s,cpu_surface_s,cpu_convex_s,cpu_volume_s,"
-                          "cpu_copy_s,cpu_slivers_s\n");
+                          "cpu_copy_s,cpu_slivers_s,interface_grading\n");
         }
         double load[1] = {0};
         getloadavg(load, 1);
-        std::fprintf(f, "%zu,%.4f,%.3f,%.1f,%.5f,%.5f,%zu,%zu,%.2f,%.2f,%.0f,%.5f,%.5f,%.5f,%.5f,%.3f,%.4f,%zu,%.1f,%.3f,%zu,%zu,%zu,%zu,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f\n", pack.size(),
+        std::fprintf(f, "%zu,%.4f,%.3f,%.1f,%.5f,%.5f,%zu,%zu,%.2f,%.2f,%.0f,%.5f,%.5f,%.5f,%.5f,%.3f,%.4f,%zu,%.1f,%.3f,%zu,%zu,%zu,%zu,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f\n", pack.size(),
                      packing_fraction(pack), h, options.elements_per_circle, r.gaps.min_gap, r.gaps.largest_relative_change,
                      r.gaps.nudged, r.mesh.tets.size(), r.seconds, cpu, peak_mb, err(1), err(2), err(0), area / exact_area - 1,
                      r.quality.min_dihedral_deg, r.quality.min_radius_ratio, r.quality.inverted, load[0],
                      slivers.min_dihedral_before_deg, slivers.edge_removals, slivers.face_flips, slivers.nodes_inserted,
                      r.gaps.stuck, stage_geometry,
-                     stage_surface, stage_convex, stage_volume, stage_copy, stage_slivers);
+                     stage_surface, stage_convex, stage_volume, stage_copy, stage_slivers, options.interface_grading);
         std::fclose(f);
       }
     }

@@ -8,7 +8,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
+#include <set>
 #include <string>
 #include <unordered_map>
 
@@ -16,6 +18,7 @@
 #include "mesh/gap_sizing.hpp"
 #include "mesh/gmsh_geometry.hpp"
 #include "mesh/gmsh_necks.hpp"
+#include "mesh/interface_grading.hpp"
 #include "mesh/tet_flips.hpp"
 
 namespace packforge::mesh::detail {
@@ -172,24 +175,42 @@ TetMesh run(const Pack& pack, const GapDecision& decision, const MeshOptions& op
   // Thin gaps: a size callback (O(1) per query through a hash grid; thousands of gmsh Ball fields
   // under a Min field made every size query linear in the number of gaps).
   const GapSizing sizing(pack, decision, h);
+  std::function<double(int, int, double, double, double)> gap_size;
   if (decision.necks.empty()) {
-    gmsh::model::mesh::setSizeCallback(
-        [&sizing](int, int, double x, double y, double z) { return sizing.size_at({x, y, z}); });
+    gap_size = [&sizing](int, int, double x, double y, double z) { return sizing.size_at({x, y, z}); };
   } else {
     // Merged necks: gmsh's curvature rule would size each neck's wall and circles by their
     // small radius; the caps keep the rule on the spheres (gmsh_necks.hpp).
     gmsh::option::setNumber("Mesh.MeshSizeFromCurvature", 0);
-    gmsh::model::mesh::setSizeCallback(
-        [&sizing, caps = NeckAwareCurvatureSizes(options.elements_per_circle, h)](int dim, int tag, double x, double y,
-                                                                                  double z) {
-          return std::min(sizing.size_at({x, y, z}), caps.at(dim, tag));
-        });
+    gap_size = [&sizing, caps = NeckAwareCurvatureSizes(options.elements_per_circle, h)](int dim, int tag, double x,
+                                                                                         double y, double z) {
+      return std::min(sizing.size_at({x, y, z}), caps.at(dim, tag));
+    };
   }
+  // Graded sizes (interface_grading.hpp) on the domain's faces, and in the volumes instead of the
+  // surface mesh's sizes extended inwards; the particle surfaces and curves keep theirs.
+  const bool graded = options.interface_grading > 0;
+  const InterfaceGrading grading(pack, decision, h, options.elements_per_circle, graded ? options.interface_grading : 1);
+  std::set<int> domain_faces;
+  if (graded) {
+    for (const auto& [side, list] : side_surfaces) domain_faces.insert(list.begin(), list.end());
+    for (int s : domain_faces) gmsh::model::mesh::setSizeFromBoundary(2, s, 0);
+  }
+  bool meshing_volumes = false;
+  gmsh::model::mesh::setSizeCallback([&](int dim, int tag, double x, double y, double z) {
+    const double size = gap_size(dim, tag, x, y, z);
+    const bool here = graded && (meshing_volumes || (dim == 2 && domain_faces.count(tag)));
+    return here ? std::min(size, grading.size_at({x, y, z})) : size;
+  });
   check_cancel(progress);
   progress.update(0.15, "meshing surfaces");
   gmsh::model::mesh::generate(2);
   check_cancel(progress);
   progress.update(0.4, "meshing volumes");
+  if (graded) {
+    meshing_volumes = true;
+    gmsh::option::setNumber("Mesh.MeshSizeExtendFromBoundary", 0);
+  }
   gmsh::model::mesh::generate(3);
   check_cancel(progress);
   progress.update(0.9, "copying the mesh out");

@@ -41,6 +41,9 @@ void check_options(const MeshOptions& options) {
       !positive(options.elements_per_circle)) {
     throw ScenarioError("mesh default_gap_fraction, max_fraction_change and elements_per_circle must be > 0");
   }
+  if (!(std::isfinite(options.interface_grading) && options.interface_grading >= 0)) {
+    throw ScenarioError("mesh interface_grading must be >= 0, not " + std::to_string(options.interface_grading));
+  }
   if (!(std::isfinite(options.neck_fraction) && options.neck_fraction > 0 && options.neck_fraction <= 0.6)) {
     throw ScenarioError("mesh neck_fraction must be in (0, 0.6], not " + std::to_string(options.neck_fraction));
   }

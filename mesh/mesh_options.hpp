@@ -38,6 +38,13 @@ struct MeshOptions {
   double neck_fraction = 0.3;
   /// Elements per 2 pi of a particle's curvature (size = 2 pi r / n, bounded by element_size).
   double elements_per_circle = 16;
+  /// Growth of the element size per unit distance from the nearest particle surface, in the
+  /// binder, inside the particles and on the domain's faces (interface_grading.hpp; the gmsh
+  /// backend, up to element_size). 0: sizes extended from the surface mesh into the volumes
+  /// instead (gmsh's default), which fills both at about the surface size. At 0.3 the 500-sphere
+  /// pack at 16 el./circle has 558 k tetrahedra instead of 686 k, the same surfaces and minimum
+  /// angle, and meshes about 13 % faster (bench/README.md, "Session 6").
+  double interface_grading = 0.3;
   /// The gmsh backend's 3-D mesher (the CGAL backend ignores it): Delaunay (Mesh.Algorithm3D 1),
   /// or HXT (10), about twice as fast on packs (500 spheres at 16 el./circle: 19.7-22.0 s against
   /// 43.7 s CPU; bench/README.md) but not reproducible: gmsh 4.8's HXT depends on heap addresses,
