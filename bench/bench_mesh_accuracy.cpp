@@ -8,6 +8,7 @@
 ///
 /// Usage: bench_mesh_accuracy sc H_OVER_R EL_PER_CIRCLE FOLDER
 ///        bench_mesh_accuracy rsa SPHERES PHI H_OVER_R_MEAN EL_PER_CIRCLE FOLDER
+/// Environment: BENCH_MESH_GRADING=g sets MeshOptions::interface_grading (0: the sizes before session 6).
 /// FOLDER gets pack.xdmf (+ pack_facets.xdmf and the .h5 files), expected.txt (counts per cell
 /// tag and facet tag, conductivity per material tag) and run.txt (key value lines: tets, CPU
 /// seconds of mesh_pack, volume errors per material, interface-area error, min dihedral angle).
@@ -80,7 +81,9 @@ int main(int argc, char** argv) {
   if (!(h > 0) || !(per_circle > 0)) return usage();
   NullProgress progress;
   const double cpu_before = bench::cpu_seconds();
-  const mesh::MeshResult r = mesh::mesh_pack(pack, {.element_size = h, .elements_per_circle = per_circle}, progress);
+  mesh::MeshOptions options{.element_size = h, .elements_per_circle = per_circle};
+  if (const char* g = std::getenv("BENCH_MESH_GRADING")) options.interface_grading = std::atof(g);
+  const mesh::MeshResult r = mesh::mesh_pack(pack, options, progress);
   const double cpu = bench::cpu_seconds() - cpu_before;
   std::filesystem::create_directories(folder);
   exporters::write_meshes(folder, "pack", r, {"xdmf"});
@@ -90,7 +93,7 @@ int main(int argc, char** argv) {
   for (auto tag : mesh::triangle_tags(r.mesh))
     if (mesh::is_interface_tag(tag)) area += mesh::tagged_area(r.mesh, tag);
   std::ofstream run(folder / "run.txt");
-  run << "kind " << kind << "\nh " << h << "\nelements_per_circle " << per_circle << "\ntets " << r.mesh.tets.size()
+  run << "kind " << kind << "\ninterface_grading " << options.interface_grading << "\nh " << h << "\nelements_per_circle " << per_circle << "\ntets " << r.mesh.tets.size()
       << "\nnodes " << r.mesh.nodes.size() << "\ncpu_s " << cpu << "\nmin_dihedral_deg " << r.quality.min_dihedral_deg
       << "\ninterface_area_error " << area / exact_area - 1 << "\n";
   for (std::size_t k = 0; k < r.exact_volumes.size(); ++k)
