@@ -126,6 +126,13 @@ class ScratchModel {
   gmsh::vectorpair move_to_parent() {
     gmsh::model::occ::synchronize();  // gmsh::write exports the synchronized model
     gmsh::write(file_);
+    // gmsh only logs a file it could not write; the import would then fail with an error that
+    // names neither the file nor the cause.
+    std::error_code missing;
+    if (std::filesystem::file_size(file_, missing) == 0 || missing) {
+      throw IoError("gmsh backend: could not write the merge policy's scratch BREP file " + file_ +
+                    " (particle solids pass through the temporary folder: set TMPDIR to a writable folder)");
+    }
     close();
     moved_ = true;
     gmsh::vectorpair imported;
