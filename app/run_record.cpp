@@ -100,6 +100,8 @@ nlohmann::json resolved_scene_json(const Scene& scene) {
                  {"min_gap", optional_json(scene.mesh->min_gap)},
                  {"gap_policy", scene.mesh->gap_policy},
                  {"cutoff_diameter", optional_json(scene.mesh->cutoff_diameter)},
+                 {"elements_per_circle", optional_json(scene.mesh->elements_per_circle)},
+                 {"interface_grading", optional_json(scene.mesh->interface_grading)},
                  {"formats", scene.mesh->formats}};
   }
   if (scene.agglomeration) {

@@ -54,6 +54,16 @@ MeshSection read_mesh(TableReader t) {
   if (auto g = t.number("min_gap")) m.min_gap = t.positive("min_gap", *g);
   m.gap_policy = t.choice("gap_policy", {"shrink", "merge"}).value_or(m.gap_policy);
   if (auto c = t.number("cutoff_diameter")) m.cutoff_diameter = t.positive("cutoff_diameter", *c);
+  if (auto n = t.number("elements_per_circle")) {
+    // Fewer than 6 edges make a sphere a coarse polyhedron (a hexagon's area is 17 % short of
+    // the circle's) that no mesh quality measure would flag.
+    if (!(*n >= 6 && *n <= 128)) t.fail("elements_per_circle", fmt::format("must be between 6 and 128, got {}", *n));
+    m.elements_per_circle = *n;
+  }
+  if (auto g = t.number("interface_grading")) {
+    if (!(*g >= 0 && *g <= 10)) t.fail("interface_grading", fmt::format("must be between 0 and 10, got {}", *g));
+    m.interface_grading = *g;
+  }
   if (auto f = t.texts("formats", {"openfoam", "xdmf", "msh41", "msh22", "vtu"})) {
     if (f->empty()) t.fail("formats", "needs at least one format");
     m.formats = *f;

@@ -161,6 +161,8 @@ std::vector<std::filesystem::path> run_mesh_stage(const Pack& pack, const MeshSe
   options.min_gap = section.min_gap;
   options.gap_policy = mesh::parse_gap_policy(section.gap_policy);
   options.cutoff_diameter = section.cutoff_diameter.value_or(0.0);
+  options.elements_per_circle = section.elements_per_circle.value_or(options.elements_per_circle);
+  options.interface_grading = section.interface_grading.value_or(options.interface_grading);
   progress.start("meshing");
   const mesh::MeshResult result = mesh::mesh_pack(pack, options, progress);
   progress.finish();

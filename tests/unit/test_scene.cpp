@@ -111,6 +111,8 @@ fields = ["volume_fraction", "conductivity"]
 [mesh]
 element_size = 0.1
 backend = "cgal"
+elements_per_circle = 12
+interface_grading = 0
 [agglomeration]
 gap = 0.01
 shielding = true
@@ -127,6 +129,8 @@ shielding = true
   ASSERT_TRUE(s.stats && s.voxels && s.mesh && s.agglomeration);
   EXPECT_EQ(s.stats->contact_x, (std::vector<double>{1.01, 1.1}));
   EXPECT_EQ(s.mesh->backend, "cgal");
+  EXPECT_EQ(s.mesh->elements_per_circle, 12.0);
+  EXPECT_EQ(s.mesh->interface_grading, 0.0);
   EXPECT_TRUE(s.agglomeration->shielding);
 }
 
@@ -204,6 +208,12 @@ INSTANTIATE_TEST_SUITE_P(
                  with_species("material = \"AP\"\ndiameter = 4\nmass_fraction = 0.5\n[[species]]\nmaterial = \"Al\"\n"
                               "diameter = 2\ncount = 5\n"),
                  "every species must be"},
+        BadScene{"TooFewElementsPerCircle",
+                 with_species("material = \"AP\"\ndiameter = 4\ncount = 1\n[mesh]\nelement_size = 1\nelements_per_circle = 3\n"),
+                 "[mesh] elements_per_circle: must be between 6 and 128, got 3"},
+        BadScene{"NegativeInterfaceGrading",
+                 with_species("material = \"AP\"\ndiameter = 4\ncount = 1\n[mesh]\nelement_size = 1\ninterface_grading = -0.5\n"),
+                 "[mesh] interface_grading: must be between 0 and 10, got -0.5"},
         BadScene{"VoxelsWithoutSize", with_species("material = \"AP\"\ndiameter = 4\ncount = 1\n[voxels]\nfields = [\"label\"]\n"),
                  "[voxels] voxel_size: is required"},
         BadScene{"UnknownField", with_species("material = \"AP\"\ndiameter = 4\ncount = 1\n[voxels]\nvoxel_size = 1\nfields = [\"colour\"]\n"),
