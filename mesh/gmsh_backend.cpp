@@ -10,6 +10,7 @@
 #include <cmath>
 #include <functional>
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 #include <unordered_map>
@@ -189,8 +190,11 @@ TetMesh run(const Pack& pack, const GapDecision& decision, const MeshOptions& op
   }
   // Graded sizes (interface_grading.hpp) on the domain's faces, and in the volumes instead of the
   // surface mesh's sizes extended inwards; the particle surfaces and curves keep theirs.
-  const bool graded = options.interface_grading > 0;
-  const InterfaceGrading grading(pack, decision, h, options.elements_per_circle, graded ? options.interface_grading : 1);
+  std::optional<InterfaceGrading> grading;
+  if (options.interface_grading > 0) {
+    grading.emplace(pack, decision, h, options.elements_per_circle, options.interface_grading);
+  }
+  const bool graded = grading.has_value();
   std::set<int> domain_faces;
   if (graded) {
     for (const auto& [side, list] : side_surfaces) domain_faces.insert(list.begin(), list.end());
@@ -200,7 +204,7 @@ TetMesh run(const Pack& pack, const GapDecision& decision, const MeshOptions& op
   gmsh::model::mesh::setSizeCallback([&](int dim, int tag, double x, double y, double z) {
     const double size = gap_size(dim, tag, x, y, z);
     const bool here = graded && (meshing_volumes || (dim == 2 && domain_faces.count(tag)));
-    return here ? std::min(size, grading.size_at({x, y, z})) : size;
+    return here ? std::min(size, grading->size_at({x, y, z})) : size;
   });
   check_cancel(progress);
   progress.update(0.15, "meshing surfaces");
