@@ -10,7 +10,9 @@
 /// (MeshOptions::volume_mesher); BENCH_MESH_GRADING=g sets MeshOptions::interface_grading (0: sizes
 /// extended from the surfaces, the behaviour before session 6); BENCH_MESH_WORST=1 lists the worst elements (where they are:
 /// nearest sphere surfaces and faces) and the reflex surface edges;
-/// BENCH_MESH_CSV=FILE appends one CSV row per size (CPU time of mesh_pack, peak RSS, load average).
+/// BENCH_MESH_CONSERVE=0 turns MeshOptions::conserve_particle_volume off;
+/// BENCH_MESH_CSV=FILE appends one CSV row per size (CPU time of mesh_pack, peak RSS, load average;
+/// a new file gets the header with the volume-conserving step's columns at the end).
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -64,6 +66,7 @@ int main(int argc, char** argv) {
     if (const char* g = std::getenv("BENCH_MESH_GAP")) options.min_gap = std::atof(g);
     if (std::getenv("BENCH_MESH_HXT")) options.volume_mesher = mesh::VolumeMesher::hxt;
     if (const char* g = std::getenv("BENCH_MESH_GRADING")) options.interface_grading = std::atof(g);
+    if (const char* c = std::getenv("BENCH_MESH_CONSERVE")) options.conserve_particle_volume = std::atoi(c) != 0;
     if (std::getenv("BENCH_MESH_GAPS_ONLY")) {
       // The gap policy alone: how many spheres it moved, and which are still near tangency.
       const double gaps_cpu = cpu_seconds();
@@ -92,11 +95,15 @@ int main(int argc, char** argv) {
     // The convex patches come after the copy-out (they are flipped in the tetrahedral mesh).
     const double stage_geometry = progress.between(0.0, 0.15), stage_surface = progress.between(0.15, 0.4),
                  stage_volume = progress.between(0.4, 0.9), stage_copy = progress.between(0.9, 0.93),
-                 stage_convex = progress.between(0.93, 0.95), stage_slivers = progress.between(0.95, 1.0);
+                 stage_convex = progress.between(0.93, 0.95);
+    // The volume-conserving step reports 0.97 when it runs (mesh_pack.cpp); quality and volumes follow it.
+    const bool conserved = progress.cpu_at.count(0.97) > 0;
+    const double stage_slivers = progress.between(0.95, conserved ? 0.97 : 1.0),
+                 stage_conserve = conserved ? progress.between(0.97, 1.0) : 0.0;
     const mesh::FlipReport& slivers = r.flips;
     std::printf("# CPU by stage (s): gap policy + geometry + periodic %.1f, surfaces %.1f, convex patches %.1f, volumes %.1f, "
-                "copy-out %.1f, slivers + quality %.1f\n",
-                stage_geometry, stage_surface, stage_convex, stage_volume, stage_copy, stage_slivers, options.interface_grading);
+                "copy-out %.1f, slivers %.1f, volume conservation + quality %.1f\n",
+                stage_geometry, stage_surface, stage_convex, stage_volume, stage_copy, stage_slivers, stage_conserve);
     std::printf("# slivers: %zu below 12 deg, %zu edge removals, %zu 2-3 flips, %zu nodes inserted, %zu left; min dihedral %.3f -> "
                 "%.3f deg\n",
                 slivers.candidates, slivers.edge_removals, slivers.face_flips, slivers.nodes_inserted, slivers.remaining,
@@ -108,6 +115,14 @@ int main(int argc, char** argv) {
     for (double radius : r.gaps.radii) exact_area += 4 * std::numbers::pi * radius * radius;
     for (auto tag : mesh::triangle_tags(r.mesh)) if (mesh::is_interface_tag(tag)) area += mesh::tagged_area(r.mesh, tag);
     auto err = [&](std::size_t k) { return k < r.exact_volumes.size() ? r.mesh_volumes[k] / r.exact_volumes[k] - 1 : 0.0; };
+    auto err_before = [&](std::size_t k) {
+      return k < r.exact_volumes.size() ? r.mesh_volumes_before_conservation[k] / r.exact_volumes[k] - 1 : 0.0;
+    };
+    const mesh::VolumeConservationReport& vc = r.conservation;
+    std::printf("# volume conservation: %zu particles, %zu held back, %zu limited (largest error %.2e), %zu left with necks, "
+                "%zu on walls, %zu nodes moved (largest %.4f), bound %.2f deg; AP %+.4f -> %+.2e, Al %+.4f -> %+.2e\n",
+                vc.particles, vc.held_back, vc.limited, vc.largest_limited_error, vc.left_with_necks, vc.left_on_walls,
+                vc.moved_nodes, vc.largest_move, vc.min_dihedral_bound_deg, err_before(1), err(1), err_before(2), err(2));
     std::printf("| %zu | %.3f | %.2f | %.0f | %.4f | %.4f | %zu | %zu | %.1f | %.1f | %.0f | %+.4f | %+.4f | %+.4f | %+.4f | %.2f | %.3f |\n",
                 pack.size(), packing_fraction(pack), h, options.elements_per_circle, r.gaps.min_gap,
                 r.gaps.largest_relative_change, r.gaps.nudged, r.mesh.tets.size(), r.seconds, cpu, peak_mb, err(1), err(2),
@@ -122,17 +137,20 @@ int main(int argc, char** argv) {
                           "peak_rss_mb,ap_volume_error,al_volume_error,binder_volume_error,interface_area_error,"
                           "min_dihedral_deg,min_radius_ratio,inverted,load_average_1min,min_dihedral_backend_deg,edge_removals,"
                           "face_flips,nodes_inserted,stuck,cpu_geometry_s,cpu_surface_s,cpu_convex_s,cpu_volume_s,"
-                          "cpu_copy_s,cpu_slivers_s,interface_grading\n");
+                          "cpu_copy_s,cpu_slivers_s,interface_grading,conserve_particle_volume,ap_volume_error_before,"
+                          "al_volume_error_before,conserved_particles,held_back,limited,largest_error_after,cpu_conserve_s\n");
         }
         double load[1] = {0};
         getloadavg(load, 1);
-        std::fprintf(f, "%zu,%.4f,%.3f,%.1f,%.5f,%.5f,%zu,%zu,%.2f,%.2f,%.0f,%.5f,%.5f,%.5f,%.5f,%.3f,%.4f,%zu,%.1f,%.3f,%zu,%zu,%zu,%zu,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f\n", pack.size(),
+        std::fprintf(f, "%zu,%.4f,%.3f,%.1f,%.5f,%.5f,%zu,%zu,%.2f,%.2f,%.0f,%.5f,%.5f,%.5f,%.5f,%.3f,%.4f,%zu,%.1f,%.3f,%zu,%zu,%zu,%zu,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%d,%.5f,%.5f,%zu,%zu,%zu,%.2e,%.2f\n", pack.size(),
                      packing_fraction(pack), h, options.elements_per_circle, r.gaps.min_gap, r.gaps.largest_relative_change,
                      r.gaps.nudged, r.mesh.tets.size(), r.seconds, cpu, peak_mb, err(1), err(2), err(0), area / exact_area - 1,
                      r.quality.min_dihedral_deg, r.quality.min_radius_ratio, r.quality.inverted, load[0],
                      slivers.min_dihedral_before_deg, slivers.edge_removals, slivers.face_flips, slivers.nodes_inserted,
                      r.gaps.stuck, stage_geometry,
-                     stage_surface, stage_convex, stage_volume, stage_copy, stage_slivers, options.interface_grading);
+                     stage_surface, stage_convex, stage_volume, stage_copy, stage_slivers, options.interface_grading,
+                     options.conserve_particle_volume ? 1 : 0, err_before(1), err_before(2), vc.particles, vc.held_back,
+                     vc.limited, vc.largest_error_after, stage_conserve);
         std::fclose(f);
       }
     }

@@ -8,7 +8,8 @@
 ///
 /// Usage: bench_mesh_accuracy sc H_OVER_R EL_PER_CIRCLE FOLDER
 ///        bench_mesh_accuracy rsa SPHERES PHI H_OVER_R_MEAN EL_PER_CIRCLE FOLDER
-/// Environment: BENCH_MESH_GRADING=g sets MeshOptions::interface_grading (0: the sizes before session 6).
+/// Environment: BENCH_MESH_GRADING=g sets MeshOptions::interface_grading (0: the sizes before session 6);
+/// BENCH_MESH_CONSERVE=0 turns MeshOptions::conserve_particle_volume off (recorded in run.txt).
 /// FOLDER gets pack.xdmf (+ pack_facets.xdmf and the .h5 files), expected.txt (counts per cell
 /// tag and facet tag, conductivity per material tag) and run.txt (key value lines: tets, CPU
 /// seconds of mesh_pack, volume errors per material, interface-area error, min dihedral angle).
@@ -83,6 +84,7 @@ int main(int argc, char** argv) {
   const double cpu_before = bench::cpu_seconds();
   mesh::MeshOptions options{.element_size = h, .elements_per_circle = per_circle};
   if (const char* g = std::getenv("BENCH_MESH_GRADING")) options.interface_grading = std::atof(g);
+  if (const char* c = std::getenv("BENCH_MESH_CONSERVE")) options.conserve_particle_volume = std::atoi(c) != 0;
   const mesh::MeshResult r = mesh::mesh_pack(pack, options, progress);
   const double cpu = bench::cpu_seconds() - cpu_before;
   std::filesystem::create_directories(folder);
@@ -95,7 +97,8 @@ int main(int argc, char** argv) {
   std::ofstream run(folder / "run.txt");
   run << "kind " << kind << "\ninterface_grading " << options.interface_grading << "\nh " << h << "\nelements_per_circle " << per_circle << "\ntets " << r.mesh.tets.size()
       << "\nnodes " << r.mesh.nodes.size() << "\ncpu_s " << cpu << "\nmin_dihedral_deg " << r.quality.min_dihedral_deg
-      << "\ninterface_area_error " << area / exact_area - 1 << "\n";
+      << "\ninterface_area_error " << area / exact_area - 1
+      << "\nconserve_particle_volume " << (options.conserve_particle_volume ? 1 : 0) << "\n";
   for (std::size_t k = 0; k < r.exact_volumes.size(); ++k)
     run << "volume_error_" << k << " " << r.mesh_volumes[k] / r.exact_volumes[k] - 1 << "\n";
   std::printf("%s h %.4f, %.0f el./circle: %zu tets, %.1f s CPU, min dihedral %.2f deg -> %s\n", kind.c_str(), h,

@@ -17,6 +17,7 @@ target_sources(packforge_mesh PRIVATE
   interface_grading.cpp
   sphere_surface_flips.cpp
   tet_flips.cpp
+  volume_conserving_surfaces.cpp
   mesh_pack.cpp
 )
 # The gmsh (OpenCASCADE) backend, in its own translation unit.

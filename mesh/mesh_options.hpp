@@ -51,6 +51,11 @@ struct MeshOptions {
   /// so the same pack gives a different mesh from run to run, and its smallest angle after the
   /// sliver removal varied (4.1 and 9.7 deg in two runs of that pack, 10.8 with Delaunay).
   VolumeMesher volume_mesher = VolumeMesher::delaunay;
+  /// Move each particle's interface nodes outward after meshing until its meshed volume equals
+  /// its sphere's (volume_conserving_surfaces.hpp): surface nodes on the sphere make an inscribed
+  /// polyhedron, 7.1 % short of the volume at 12 elements per circle and 4.6 % at 16. The mesh's
+  /// smallest dihedral angle is kept.
+  bool conserve_particle_volume = true;
   /// Run the backend's optimiser (gmsh: Mesh.Optimize; CGAL: perturb and exude), then the sliver
   /// removal on the finished mesh (tet_flips.hpp).
   bool optimize = true;

@@ -52,6 +52,15 @@ MeshResult mesh_pack(const Pack& pack, const MeshOptions& options, Progress& pro
     const Vec3 e = pack.domain.edge_lengths();
     orient_contact_triangles(result.mesh);
     result.mesh.periodic_pairs = match_periodic_nodes(result.mesh, 1e-6 * std::max({e.x, e.y, e.z}));
+    result.mesh_volumes_before_conservation = material_volumes(result.mesh);
+    if (options.conserve_particle_volume) {
+      // After the pairs are matched: the step moves each pair's nodes together. Particles in a
+      // merged body share nodes with their partners and are left as they are.
+      progress.update(0.97, "conserving particle volumes");
+      std::vector<bool> merged(pack.size(), false);
+      for (std::size_t i = 0; i < result.gaps.body.size(); ++i) merged[i] = result.gaps.body[i] >= 0;
+      result.conservation = conserve_particle_volumes(result.mesh, result.gaps.centres, result.gaps.radii, merged);
+    }
     check_structure(result.mesh);
     result.quality = measure_quality(result.mesh);
     result.exact_volumes = exact_material_volumes(pack, result.gaps);

@@ -19,6 +19,7 @@
 #include "mesh/mesh_quality.hpp"
 #include "mesh/tet_flips.hpp"
 #include "mesh/tet_mesh.hpp"
+#include "mesh/volume_conserving_surfaces.hpp"
 #include "packer/pack.hpp"
 #include "packer/progress.hpp"
 
@@ -32,6 +33,10 @@ struct MeshResult {
   FlipReport flips;        ///< what the sliver removal after the backend did (tet_flips.hpp)
   std::vector<double> exact_volumes;  ///< per material, of the spheres as meshed (world units^3)
   std::vector<double> mesh_volumes;   ///< per material, sum of tetrahedron volumes
+  /// Per material, the sum of tetrahedron volumes before the volume-conserving step (equal to
+  /// mesh_volumes when MeshOptions::conserve_particle_volume is off).
+  std::vector<double> mesh_volumes_before_conservation;
+  VolumeConservationReport conservation;  ///< what the volume-conserving step did (if on)
   double seconds = 0;      ///< wall time of the backend
 };
 

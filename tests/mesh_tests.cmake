@@ -45,6 +45,8 @@ packforge_test(test_mesh_gap SOURCES unit/test_mesh_gap.cpp unit/test_mesh_surfa
 packforge_test(test_mesh_merge SOURCES unit/test_mesh_merge.cpp LIBS packforge::mesh)
 # The graded size function against the brute-force minimum over every sphere.
 packforge_test(test_mesh_grading SOURCES unit/test_mesh_grading.cpp LIBS packforge::mesh)
+# The volume-conserving step: particle volumes exact after it, pairs matched, bound kept.
+packforge_test(test_mesh_volume_conservation SOURCES unit/test_mesh_volume_conservation.cpp LIBS packforge::mesh)
 packforge_test(test_mesh_flips SOURCES unit/test_mesh_flips.cpp unit/sphere_patch_lawson.cpp LIBS packforge::mesh)
 
 add_test(NAME mesh_gmsh_read

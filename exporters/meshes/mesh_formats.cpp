@@ -47,11 +47,25 @@ void write_mesh_report(const std::filesystem::path& path, const mesh::MeshResult
     if (k < r.exact_volumes.size()) {
       put(out, "material.{}.exact_volume = {}\nmaterial.{}.mesh_volume = {}\n", f.material, r.exact_volumes[k], f.material,
           r.mesh_volumes[k]);
+      // The relative volume errors before and after the volume-conserving step (equal when off).
+      if (k < r.mesh_volumes_before_conservation.size() && r.exact_volumes[k] > 0) {
+        put(out, "material.{}.volume_error_before_conservation = {}\nmaterial.{}.volume_error = {}\n", f.material,
+            r.mesh_volumes_before_conservation[k] / r.exact_volumes[k] - 1, f.material,
+            r.mesh_volumes[k] / r.exact_volumes[k] - 1);
+      }
     }
     const auto& p = r.mesh.materials[k].properties;
     put(out, "material.{}.density = {}\nmaterial.{}.conductivity = {}\nmaterial.{}.heat_capacity = {}\n", f.material, p.density,
         f.material, p.conductivity, f.material, p.heat_capacity);
   }
+  // The volume-conserving step (mesh/volume_conserving_surfaces.hpp): particles corrected, left
+  // as they are (necks, walls), held back or limited by the dihedral bound, residual errors.
+  const auto& vc = r.conservation;
+  put(out, "conserved_particles = {}\nconservation_left_with_necks = {}\nconservation_left_on_walls = {}\n"
+      "conservation_held_back = {}\nconservation_limited = {}\nconservation_largest_error_before = {}\n"
+      "conservation_largest_error_after = {}\nconservation_largest_move = {}\nconservation_min_dihedral_bound_deg = {}\n",
+      vc.particles, vc.left_with_necks, vc.left_on_walls, vc.held_back, vc.limited, vc.largest_error_before,
+      vc.largest_error_after, vc.largest_move, vc.min_dihedral_bound_deg);
   put(out, "min_dihedral_deg = {}\nmax_dihedral_deg = {}\nmin_radius_ratio = {}\nmean_radius_ratio = {}\ninverted = {}\n",
       r.quality.min_dihedral_deg, r.quality.max_dihedral_deg, r.quality.min_radius_ratio, r.quality.mean_radius_ratio,
       r.quality.inverted);

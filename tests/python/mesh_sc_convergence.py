@@ -9,9 +9,11 @@ conductivity per cell tag, T = 1 / 0 on x_min / x_max, insulated elsewhere: by t
 symmetries the same problem as the periodic cell with a unit mean gradient); k_eff is compared
 with tests/python/sc_array_reference.py, the fine P2 reference the voxel path is judged by.
 
-The spheres are polyhedra inscribed in the sphere, so the meshed volume fraction is short by
-O(h^2), and the P1 energy is high by O(h^2): the error must fall at each refinement with an
-observed order near 2.
+The mesh's volume-conserving step (mesh/volume_conserving_surfaces.hpp) makes each sphere's
+polyhedron hold the sphere's exact volume, so what is left is the P1 energy, high by O(h^2) (and
+the polyhedron's shape, O(h^2) too): the error must fall at each refinement with an observed
+order near 2. (Without the step the inscribed polyhedra were short of volume by O(h^2), which
+lowered k_eff and cancelled part of the P1 error: +2.9e-2 .. +5.4e-3 at h = 0.2 .. 0.07.)
 
 Usage: mesh_sc_convergence.py SC_SAMPLES_ROOT   (folders h_<h> with pack.xdmf, expected.txt, sc.txt)
 Prints one line per size and a JSON summary; exit 1 when a check fails."""
@@ -48,19 +50,25 @@ def main():
                      "mesh_seconds": float(meta["seconds"])})
         print(f"h {rows[-1]['h']}: {rows[-1]['tets']} tets, k_eff {k:.6f}, relative error {rows[-1]['error']:+.3e}, "
               f"sphere volume error {rows[-1]['volume_error']:+.3e}")
-    # Measured (h = 0.2, 0.14, 0.1, 0.07, 0.05): errors +2.9e-2, +1.8e-2, +1.05e-2, +5.4e-3, +2.9e-3;
-    # observed orders 1.35, 1.61, 1.86, 1.86 (the energy and volume errors, of opposite signs,
-    # reach their common h^2 regime below h = 0.1); Richardson from 0.1 and 0.07: 5e-4 off.
+    # Measured with the volume-conserving step (h = 0.2, 0.14, 0.1, 0.07): errors +7.1e-2, +3.8e-2,
+    # +2.1e-2, +1.07e-2; observed orders 1.78, 1.73, 1.91; Richardson from 0.1 and 0.07: 6.7e-4
+    # off. (Without it, inscribed: +2.9e-2, +1.8e-2, +1.05e-2, +5.4e-3, orders 1.35, 1.61, 1.86,
+    # the energy and volume errors of opposite signs; Richardson 5e-4 off.)
     failures = []
     for coarse, fine in zip(rows, rows[1:]):
         order = math.log(abs(coarse["error"]) / abs(fine["error"])) / math.log(coarse["h"] / fine["h"])
         fine["observed_order"] = order
-        if not 1.0 <= order <= 3.0:
-            failures.append(f"observed order {order:.2f} between h = {coarse['h']} and {fine['h']}, expected 1 to 3")
+        # One-signed now (the P1 energy's): second order from the coarsest pair on.
+        if not 1.5 <= order <= 2.5:
+            failures.append(f"observed order {order:.2f} between h = {coarse['h']} and {fine['h']}, expected 1.5 to 2.5")
     if rows[-1]["observed_order"] < 1.5:
         failures.append(f"observed order {rows[-1]['observed_order']:.2f} on the finest pair, expected about 2")
-    if abs(rows[-1]["error"]) > 8e-3:
-        failures.append(f"finest k_eff error {rows[-1]['error']:.2e}, expected below 8e-3 (measured 5.4e-3 at h = 0.07)")
+    if abs(rows[-1]["error"]) > 1.4e-2:
+        failures.append(f"finest k_eff error {rows[-1]['error']:.2e}, expected below 1.4e-2 (measured 1.07e-2 at h = 0.07)")
+    # The step makes the volumes exact: the sample's sphere volume error must be round-off.
+    for row in rows:
+        if abs(row["volume_error"]) > 1e-6:
+            failures.append(f"sphere volume error {row['volume_error']:.2e} at h = {row['h']}, expected below 1e-6")
     # Richardson with the order 2 of the asymptotic regime, from the two finest meshes.
     a, b = rows[-2], rows[-1]
     r = (a["h"] / b["h"]) ** 2

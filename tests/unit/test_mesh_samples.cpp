@@ -83,6 +83,17 @@ TEST_P(MeshSamples, EveryFormatIsWritten) {
   const std::string text((std::istreambuf_iterator<char>(report)), {});
   EXPECT_NE(text.find("material.AP.relative_change = "), std::string::npos);
   EXPECT_NE(text.find("min_dihedral_deg = "), std::string::npos);
+  // The volume-conserving step: every particle material's volume exact (no particle limited),
+  // reported with the inscribed surfaces' shortfall before it.
+  EXPECT_EQ(result.conservation.limited, 0u);
+  for (std::size_t k = 1; k < result.mesh_volumes.size(); ++k) {
+    if (result.exact_volumes[k] <= 0) continue;
+    EXPECT_NEAR(result.mesh_volumes[k] / result.exact_volumes[k], 1.0, 1e-6) << k;
+    EXPECT_LT(result.mesh_volumes_before_conservation[k] / result.exact_volumes[k], 1.0 - 1e-3) << k;
+  }
+  const auto at = text.find("material.AP.volume_error = ");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_LT(std::abs(std::stod(text.substr(at + 27))), 1e-6);
 }
 
 INSTANTIATE_TEST_SUITE_P(Domains, MeshSamples, ::testing::Values("periodic_box", "rigid_box", "cylinder_rigid", "cgal_rigid_box",
