@@ -102,6 +102,7 @@ nlohmann::json resolved_scene_json(const Scene& scene) {
                  {"cutoff_diameter", optional_json(scene.mesh->cutoff_diameter)},
                  {"elements_per_circle", optional_json(scene.mesh->elements_per_circle)},
                  {"interface_grading", optional_json(scene.mesh->interface_grading)},
+                 {"conserve_particle_volume", optional_json(scene.mesh->conserve_particle_volume)},
                  {"formats", scene.mesh->formats}};
   }
   if (scene.agglomeration) {

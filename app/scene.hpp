@@ -63,6 +63,9 @@ struct MeshSection {
   /// Size growth per unit distance from the particle surfaces (0: the surface sizes throughout);
   /// default: MeshOptions's (0.3).
   std::optional<double> interface_grading;
+  /// Move the particles' interface nodes out until each particle's meshed volume is its
+  /// sphere's; default: MeshOptions's (true).
+  std::optional<bool> conserve_particle_volume;
   std::vector<std::string> formats{"msh41"};
 };
 

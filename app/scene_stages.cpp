@@ -64,6 +64,7 @@ MeshSection read_mesh(TableReader t) {
     if (!(*g >= 0 && *g <= 10)) t.fail("interface_grading", fmt::format("must be between 0 and 10, got {}", *g));
     m.interface_grading = *g;
   }
+  m.conserve_particle_volume = t.flag("conserve_particle_volume");
   if (auto f = t.texts("formats", {"openfoam", "xdmf", "msh41", "msh22", "vtu"})) {
     if (f->empty()) t.fail("formats", "needs at least one format");
     m.formats = *f;

@@ -163,6 +163,7 @@ std::vector<std::filesystem::path> run_mesh_stage(const Pack& pack, const MeshSe
   options.cutoff_diameter = section.cutoff_diameter.value_or(0.0);
   options.elements_per_circle = section.elements_per_circle.value_or(options.elements_per_circle);
   options.interface_grading = section.interface_grading.value_or(options.interface_grading);
+  options.conserve_particle_volume = section.conserve_particle_volume.value_or(options.conserve_particle_volume);
   progress.start("meshing");
   const mesh::MeshResult result = mesh::mesh_pack(pack, options, progress);
   progress.finish();

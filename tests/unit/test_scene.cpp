@@ -113,6 +113,7 @@ element_size = 0.1
 backend = "cgal"
 elements_per_circle = 12
 interface_grading = 0
+conserve_particle_volume = false
 [agglomeration]
 gap = 0.01
 shielding = true
@@ -131,6 +132,7 @@ shielding = true
   EXPECT_EQ(s.mesh->backend, "cgal");
   EXPECT_EQ(s.mesh->elements_per_circle, 12.0);
   EXPECT_EQ(s.mesh->interface_grading, 0.0);
+  EXPECT_EQ(s.mesh->conserve_particle_volume, false);
   EXPECT_TRUE(s.agglomeration->shielding);
 }
 
