@@ -28,6 +28,8 @@ target_sources(packforge_packer PRIVATE
   ls_initial_state.cpp
   ls_pack.cpp
 )
-# The vector kernels of the candidate test must round as the scalar code does: no fused
-# multiply-adds (see ls_candidate_batch.cpp).
-set_source_files_properties(ls_candidate_batch.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# For this machine's CPU and with link-time optimisation (PACKFORGE_NATIVE, PACKFORGE_PACKER_LTO),
+# and never with fused multiply-adds: the vector kernels of the candidate test must round as the
+# scalar code does (see ls_candidate_batch.cpp), and every build must give the same packs.
+include(PackforgePackerOptimisation)
+packforge_optimise_packer(packforge_packer)
