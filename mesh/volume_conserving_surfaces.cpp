@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 /// @file Volume-conserving particle surfaces: interface nodes moved outward by a multiple of their
-/// chord sag, solved per particle for the exact sphere volume, within a dihedral-angle bound.
+/// chord sag, solved per particle for the exact sphere volume, within the mesh's quality bounds.
 #include "mesh/volume_conserving_surfaces.hpp"
 
 #include <algorithm>
@@ -125,16 +125,18 @@ VolumeConservationReport conserve_particle_volumes(TetMesh& mesh, const std::vec
   for (auto p : mesh.tet_particle) verify(p < static_cast<std::int32_t>(particles), "tetrahedron particle in range");
   VolumeConservationReport report;
 
-  // The bound: by default the mesh's smallest dihedral angle now, which the step then keeps.
-  double bound = std::numbers::pi;
-  if (bound_deg) {
-    bound = *bound_deg * kDegree;
-  } else {
-    for (const auto& v : mesh.tets) {
-      bound = std::min(bound, smallest_dihedral(mesh.nodes[v[0]], mesh.nodes[v[1]], mesh.nodes[v[2]], mesh.nodes[v[3]]));
-    }
+  // The bounds: by default the mesh's smallest dihedral angle now, and always its smallest
+  // radius ratio, which the step then keeps (with the dihedral bound alone, the 500-sphere
+  // pack's smallest radius ratio fell from 0.066 to 0.043 at 12 elements per circle).
+  double bound = std::numbers::pi, ratio_bound = 1;
+  for (const auto& v : mesh.tets) {
+    const Vec3 &a = mesh.nodes[v[0]], &b = mesh.nodes[v[1]], &c = mesh.nodes[v[2]], &d = mesh.nodes[v[3]];
+    if (!bound_deg) bound = std::min(bound, smallest_dihedral(a, b, c, d));
+    ratio_bound = std::min(ratio_bound, radius_ratio(a, b, c, d));
   }
+  if (bound_deg) bound = *bound_deg * kDegree;
   report.min_dihedral_bound_deg = bound / kDegree;
+  report.min_radius_ratio_bound = ratio_bound;
 
   // Which particle's interface each node is on, the sides of the domain it lies on, and the sum
   // of squared lengths of its incident interface edges (each edge seen from both triangles).
@@ -195,6 +197,7 @@ VolumeConservationReport conserve_particle_volumes(TetMesh& mesh, const std::vec
   std::vector<std::int32_t> mover_of(node_count, -1);  // index into the current particle's movers
   std::vector<std::uint32_t> tet_stamp(mesh.tets.size(), 0);
   std::vector<double> threshold(mesh.tets.size(), 0.0);  // least dihedral angle of a touched one
+  std::vector<double> ratio_threshold(mesh.tets.size(), 0.0);  // and its least radius ratio
   std::uint32_t stamp = 0;
 
   for (std::size_t p = 0; p < particles; ++p) {
@@ -292,10 +295,11 @@ VolumeConservationReport conserve_particle_volumes(TetMesh& mesh, const std::vec
         if (tet_stamp[t] != stamp) {
           tet_stamp[t] = stamp;
           touched.push_back(t);
-          // A tetrahedron already below the bound must not get worse than it is.
+          // A tetrahedron already below a bound must not get worse than it is.
           const auto& v = mesh.tets[t];
-          threshold[t] = std::min(
-              bound, smallest_dihedral(mesh.nodes[v[0]], mesh.nodes[v[1]], mesh.nodes[v[2]], mesh.nodes[v[3]]));
+          const Vec3 &a = mesh.nodes[v[0]], &b = mesh.nodes[v[1]], &c = mesh.nodes[v[2]], &d = mesh.nodes[v[3]];
+          threshold[t] = std::min(bound, smallest_dihedral(a, b, c, d));
+          ratio_threshold[t] = std::min(ratio_bound, radius_ratio(a, b, c, d));
         }
       }
     }
@@ -307,7 +311,8 @@ VolumeConservationReport conserve_particle_volumes(TetMesh& mesh, const std::vec
         x[k] = mesh.nodes[n];
         if (const std::int32_t m = mover_of[n]; m >= 0 && m != skip && movers[m].active) x[k] += movers[m].move * alpha;
       }
-      return signed_volume(x[0], x[1], x[2], x[3]) > 0 && smallest_dihedral(x[0], x[1], x[2], x[3]) >= threshold[t];
+      return signed_volume(x[0], x[1], x[2], x[3]) > 0 && smallest_dihedral(x[0], x[1], x[2], x[3]) >= threshold[t] &&
+             radius_ratio(x[0], x[1], x[2], x[3]) >= ratio_threshold[t];
     };
     // The tetrahedra that break the bound at alpha.
     auto failing = [&](double alpha) {

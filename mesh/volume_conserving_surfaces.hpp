@@ -34,6 +34,8 @@ struct VolumeConservationReport {
   double largest_limited_error = 0;
   /// The least dihedral angle every tetrahedron touching a moved node keeps, degrees.
   double min_dihedral_bound_deg = 0;
+  /// The least radius ratio (mesh_quality.hpp) every tetrahedron touching a moved node keeps.
+  double min_radius_ratio_bound = 0;
 };
 
 /// Moves each particle's interface nodes outward so that the particle's meshed volume (its
@@ -57,9 +59,10 @@ struct VolumeConservationReport {
 ///
 /// Safety: every tetrahedron touching a moved node must stay positively oriented with its
 /// smallest dihedral angle at least @p bound_deg, by default the mesh's smallest before the step,
-/// so that the step never lowers it (a bound of 5 deg let the 500-sphere pack at 12 elements per
-/// circle fall from 9.40 to 5.01 deg; with the default 91 of its 500 particles hold nodes back,
-/// none is limited, and it keeps 9.40; bench/README.md "Session 7"). Where
+/// and its radius ratio at least the mesh's smallest before the step, so that the step never
+/// lowers either extreme (a bound of 5 deg let the 500-sphere pack at 12 elements per circle fall
+/// from 9.40 to 5.01 deg; bench/README.md "Session 7"); a tetrahedron already below a bound may
+/// not get worse. Where
 /// a tetrahedron fails, its moved nodes are held back and alpha_p solved again for the others (up
 /// to four rounds); should it still fail, alpha_p is halved until the bound holds (the particle's
 /// volume then stays short, and it is counted as limited). Particles are taken in index order,

@@ -63,9 +63,10 @@ void write_mesh_report(const std::filesystem::path& path, const mesh::MeshResult
   const auto& vc = r.conservation;
   put(out, "conserved_particles = {}\nconservation_left_with_necks = {}\nconservation_left_on_walls = {}\n"
       "conservation_held_back = {}\nconservation_limited = {}\nconservation_largest_error_before = {}\n"
-      "conservation_largest_error_after = {}\nconservation_largest_move = {}\nconservation_min_dihedral_bound_deg = {}\n",
+      "conservation_largest_error_after = {}\nconservation_largest_move = {}\nconservation_min_dihedral_bound_deg = {}\n"
+      "conservation_min_radius_ratio_bound = {}\n",
       vc.particles, vc.left_with_necks, vc.left_on_walls, vc.held_back, vc.limited, vc.largest_error_before,
-      vc.largest_error_after, vc.largest_move, vc.min_dihedral_bound_deg);
+      vc.largest_error_after, vc.largest_move, vc.min_dihedral_bound_deg, vc.min_radius_ratio_bound);
   put(out, "min_dihedral_deg = {}\nmax_dihedral_deg = {}\nmin_radius_ratio = {}\nmean_radius_ratio = {}\ninverted = {}\n",
       r.quality.min_dihedral_deg, r.quality.max_dihedral_deg, r.quality.min_radius_ratio, r.quality.mean_radius_ratio,
       r.quality.inverted);

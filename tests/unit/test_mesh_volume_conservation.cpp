@@ -44,6 +44,7 @@ TEST_P(VolumeConservation, EachParticleHoldsItsSphereVolume) {
     EXPECT_LT(before[i] / ball_volume(c.radii[i]) - 1, -1e-2) << i;
   }
   const double min_before = smallest_dihedral_deg(mesh);
+  const double ratio_before = measure_quality(mesh).min_radius_ratio;
   const double total_before = [&] {
     double v = 0;
     for (double m : material_volumes(mesh)) v += m;
@@ -70,6 +71,7 @@ TEST_P(VolumeConservation, EachParticleHoldsItsSphereVolume) {
   EXPECT_NO_THROW(check_structure(mesh));
   EXPECT_EQ(measure_quality(mesh).inverted, 0u);
   EXPECT_GE(smallest_dihedral_deg(mesh), min_before - 1e-9);
+  EXPECT_GE(measure_quality(mesh).min_radius_ratio, ratio_before - 1e-12);
   EXPECT_NEAR(report.min_dihedral_bound_deg, min_before, 1e-9);
 
   // Periodic pairs still translates of each other, and every node still inside the domain's
@@ -148,6 +150,7 @@ TEST(VolumeConservation, ANodeWhoseMoveWouldInvertATetrahedronIsHeldBack) {
   }
   check_structure(mesh);
   const double min_before = smallest_dihedral_deg(mesh);
+  const double ratio_before = measure_quality(mesh).min_radius_ratio;
   const Vec3 top = mesh.nodes[5];
 
   const VolumeConservationReport report = conserve_particle_volumes(mesh, {c}, {1.0}, {});
@@ -157,6 +160,7 @@ TEST(VolumeConservation, ANodeWhoseMoveWouldInvertATetrahedronIsHeldBack) {
   EXPECT_NEAR(particle_volumes(mesh)[0] / ball_volume(1.0), 1.0, 1e-9);
   EXPECT_EQ(measure_quality(mesh).inverted, 0u);
   EXPECT_GE(smallest_dihedral_deg(mesh), min_before - 1e-9);
+  EXPECT_GE(measure_quality(mesh).min_radius_ratio, ratio_before - 1e-12);
   // The bottom vertex moved out by the same sag as the equator's (all edges sqrt 2 long).
   EXPECT_NEAR(norm(mesh.nodes[6] - c), norm(mesh.nodes[1] - c), 1e-12);
   EXPECT_GT(norm(mesh.nodes[6] - c), 1.2);
