@@ -58,7 +58,7 @@ struct MeshSection {
   std::optional<double> min_gap;  ///< world units; default: a fraction of element_size
   std::string gap_policy = "shrink";
   std::optional<double> cutoff_diameter;
-  /// Surface elements round a sphere's great circle; default: MeshOptions's (16).
+  /// Surface elements round a sphere's great circle; default: MeshOptions's (12).
   std::optional<double> elements_per_circle;
   /// Size growth per unit distance from the particle surfaces (0: the surface sizes throughout);
   /// default: MeshOptions's (0.3).

@@ -5,7 +5,7 @@
 /// error, min dihedral angle.
 ///
 /// Usage: bench_mesh [SPHERES=500] [PHI=0.4] [H/R_MEAN list, default "1.0 0.7 0.5"]
-/// Environment: BENCH_MESH_CIRCLE=n sets MeshOptions::elements_per_circle (default 16);
+/// Environment: BENCH_MESH_CIRCLE=n sets MeshOptions::elements_per_circle (default MeshOptions's, 12);
 /// BENCH_MESH_GAP=g sets an explicit min_gap (world units); BENCH_MESH_HXT=1 the HXT volume mesher
 /// (MeshOptions::volume_mesher); BENCH_MESH_GRADING=g sets MeshOptions::interface_grading (0: sizes
 /// extended from the surfaces, the behaviour before session 6); BENCH_MESH_WORST=1 lists the worst elements (where they are:

@@ -37,7 +37,12 @@ struct MeshOptions {
   /// (0, 0.6] (gap_merge.hpp). The default budget may lower it (gap_policy.hpp).
   double neck_fraction = 0.3;
   /// Elements per 2 pi of a particle's curvature (size = 2 pi r / n, bounded by element_size).
-  double elements_per_circle = 16;
+  /// 12 since the volume-conserving step (conserve_particle_volume): the 500-sphere pack at phi
+  /// 0.4 then meshes in about 0.66 of the time of 16 (CPU medians 22.9 against 34.9 s at load 2,
+  /// interleaved) with exact particle volumes, +0.9 % interface area and a 9.40 deg smallest
+  /// dihedral angle, where 16 without the step left volumes 4.6 % short (bench/README.md,
+  /// "Session 7").
+  double elements_per_circle = 12;
   /// Growth of the element size per unit distance from the nearest particle surface, in the
   /// binder, inside the particles and on the domain's faces (interface_grading.hpp; the gmsh
   /// backend, up to element_size). 0: sizes extended from the surface mesh into the volumes

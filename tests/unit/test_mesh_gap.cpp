@@ -105,8 +105,10 @@ TEST(GapSizing, HoldsTwiceTheGapAtAGapAndGradesAway) {
 
 TEST(GapSizing, SeesGapsAcrossPeriodicFacesFromBothSides) {
   Pack pack = testing::empty_pack(Domain::periodic_box({10, 10, 10}));
-  pack.add({1.15, 5, 5}, 1.0, 0);  // 0.15 from the face x = 0 (outside the nudge band): a face site
-  const GapDecision d = apply_gap_policy(pack, {.element_size = 1.0, .min_gap = 0.0});
+  // 0.15 from the face x = 0: a face site, outside the nudge band at 16 elements per circle
+  // (0.3 surface elements of 2 pi / 16 = 0.118; at 12 the band, 0.157, would take it).
+  pack.add({1.15, 5, 5}, 1.0, 0);
+  const GapDecision d = apply_gap_policy(pack, {.element_size = 1.0, .min_gap = 0.0, .elements_per_circle = 16});
   ASSERT_EQ(d.nudged, 0u);
   const GapSizing sizing(pack, d, 1.0);
   EXPECT_EQ(sizing.sites(), 1u);
