@@ -42,7 +42,7 @@ def main():
         k = dolfinx_keff(folder, conductivity, exp)
         error = k / SC_REFERENCE - 1 if run["kind"] == "sc" else float("nan")
         volume_error = float(run["volume_error_1"])
-        row = [args.label or f"grading {run.get('interface_grading', '?')}, conserve {run.get('conserve_particle_volume', '0')}", run["kind"], f"{float(run['h']):.4f}", run["elements_per_circle"], run["tets"],
+        row = [args.label or f"grading {run.get('interface_grading', '?')} conserve {run.get('conserve_particle_volume', '0')}", run["kind"], f"{float(run['h']):.4f}", run["elements_per_circle"], run["tets"],
                f"{float(run['cpu_s']):.1f}", f"{k:.6f}", f"{error:+.4e}", f"{volume_error:+.4e}",
                f"{float(run['interface_area_error']):+.4e}", f"{float(run['min_dihedral_deg']):.2f}"]
         print("| " + " | ".join(row) + " |", flush=True)
