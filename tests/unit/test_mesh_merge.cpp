@@ -194,6 +194,10 @@ TEST_P(TouchingPair, MeshesIntoOneBodyWithTheNeckVolume) {
   EXPECT_NEAR(result.exact_volumes[1], 2 * sphere_volume(1) + neck, 1e-6);
   EXPECT_NEAR(result.mesh_volumes[0] + result.mesh_volumes[1], 96.0, 1e-6);
   EXPECT_NEAR(result.mesh_volumes[1] / result.exact_volumes[1], 1.0, 0.03);
+  // The volume-conserving step leaves merged particles as they are (they share nodes).
+  EXPECT_EQ(result.conservation.left_with_necks, 2u);
+  EXPECT_EQ(result.conservation.moved_nodes, 0u);
+  EXPECT_EQ(result.mesh_volumes[1], result.mesh_volumes_before_conservation[1]);
 
   // Both particle ids, the neck in its owner (particle 0): the ratio of the two particles' mesh
   // volumes is (V + neck) / V = 1.0245 with the sphere's polygonal error cancelling.
