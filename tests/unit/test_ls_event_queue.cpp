@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
-/// @file The packer's event queue (a heap over a time window, flat far keys) keeps the smallest
-/// (time, id) on top through random update-key sequences, checked against a linear scan and, for
-/// event-like sequences that move ids across the window's threshold, against an ordered set.
+/// @file The indexed heap of the packer keeps the smallest (time, id) on top through random
+/// update-key sequences, checked against a linear scan and, for event-like sequences (the top
+/// given a later key, sometimes +infinity, and a partner a new one), against an ordered set.
 #include <gtest/gtest.h>
 
 #include <limits>
@@ -53,9 +53,9 @@ TEST(LsEventQueue, AssignBuildsAHeap) {
 
 /// The packer's pattern: reset, one key per id in id order, then the top is given a later key
 /// (sometimes +infinity) and a second id a new one, as a pair collision does. Keys are rounded to
-/// a coarse grid so that ties, broken by id, are common, also across the window's threshold.
+/// a coarse grid so that ties, broken by id, are common.
 /// The reference is an ordered set of (time, id); every id stays in the queue.
-void check_event_sequence(std::uint32_t n, int steps, std::uint64_t seed, bool expect_window) {
+void check_event_sequence(std::uint32_t n, int steps, std::uint64_t seed) {
   Random random(seed);
   EventQueue queue(n);
   std::set<std::pair<double, std::uint32_t>> order;
@@ -72,14 +72,12 @@ void check_event_sequence(std::uint32_t n, int steps, std::uint64_t seed, bool e
     order.emplace(t, id);
     queue.update(id, t);
   };
-  std::uint32_t smaller_window = 0;
   for (int step = 0; step < steps; ++step) {
     ASSERT_EQ(queue.top(), order.begin()->second) << "step " << step;
     ASSERT_EQ(queue.top_time(), order.begin()->first) << "step " << step;
     const std::uint32_t i = queue.top();
     const double now = queue.top_time();
     if (now == std::numeric_limits<double>::infinity()) break;
-    smaller_window += queue.window_size() < n;
     // Mostly a later key a typical event time ahead; 1 % never again; 5 % just after now.
     const std::uint64_t kind = random.next() % 100;
     const double later = kind < 1 ? std::numeric_limits<double>::infinity()
@@ -96,16 +94,11 @@ void check_event_sequence(std::uint32_t n, int steps, std::uint64_t seed, bool e
   }
   EXPECT_TRUE(queue.is_heap());
   for (std::uint32_t id = 0; id < n; ++id) ASSERT_EQ(queue.time(id), key[id]);
-  // Above the window's target size the window was in use: most steps saw a heap smaller than
-  // the whole queue (below it, every finite key is in the heap).
-  if (expect_window) {
-    EXPECT_GT(smaller_window, static_cast<std::uint32_t>(steps / 2));
-  }
 }
 
-TEST(LsEventQueue, EventSequenceMatchesOrderedSet) { check_event_sequence(5000, 60000, 11, true); }
+TEST(LsEventQueue, EventSequenceMatchesOrderedSet) { check_event_sequence(5000, 60000, 11); }
 
-TEST(LsEventQueue, SmallQueueEventSequenceMatchesOrderedSet) { check_event_sequence(40, 20000, 13, false); }
+TEST(LsEventQueue, SmallQueueEventSequenceMatchesOrderedSet) { check_event_sequence(40, 20000, 13); }
 
 TEST(LsEventQueue, DrainsToInfinityWithIdZeroOnTop) {
   // Every key set to +infinity one by one from the top: the queue ends as after reset().
