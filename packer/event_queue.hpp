@@ -36,17 +36,6 @@ class EventQueue {
   std::uint32_t size() const { return static_cast<std::uint32_t>(heap_.size()) - kPad; }
   /// The id with the smallest key (smallest id among equal keys). Undefined on an empty queue.
   std::uint32_t top() const { return heap_[kPad].id; }
-  /// The id that would be on top if the top's key grew: the smallest of the root's children (the
-  /// top itself when it has none). The likely next event, for prefetching.
-  std::uint32_t runner_up() const {
-    const std::uint32_t n = size();
-    if (n < 2) return top();
-    std::uint32_t best = 1;
-    for (std::uint32_t c = 2; c <= kArity && c < n; ++c) {
-      if (before(node(c), node(best))) best = c;
-    }
-    return node(best).id;
-  }
   /// The id at heap node @p node (< size()): node 0 is the top, nodes 1 to 4 its children, which
   /// hold the likely next events (for prefetching).
   std::uint32_t id_at(std::uint32_t node) const { return heap_[kPad + node].id; }
