@@ -128,12 +128,9 @@ VolumeConservationReport conserve_particle_volumes(TetMesh& mesh, const std::vec
   // The bounds: by default the mesh's smallest dihedral angle now, and always its smallest
   // radius ratio, which the step then keeps (with the dihedral bound alone, the 500-sphere
   // pack's smallest radius ratio fell from 0.066 to 0.043 at 12 elements per circle).
-  double bound = std::numbers::pi, ratio_bound = 1;
-  for (const auto& v : mesh.tets) {
-    const Vec3 &a = mesh.nodes[v[0]], &b = mesh.nodes[v[1]], &c = mesh.nodes[v[2]], &d = mesh.nodes[v[3]];
-    if (!bound_deg) bound = std::min(bound, smallest_dihedral(a, b, c, d));
-    ratio_bound = std::min(ratio_bound, radius_ratio(a, b, c, d));
-  }
+  const QualityReport quality = measure_quality(mesh);
+  double bound = quality.min_dihedral_deg * kDegree;
+  const double ratio_bound = quality.min_radius_ratio;
   if (bound_deg) bound = *bound_deg * kDegree;
   report.min_dihedral_bound_deg = bound / kDegree;
   report.min_radius_ratio_bound = ratio_bound;
