@@ -153,8 +153,7 @@ std::vector<std::filesystem::path> run_voxel_stage(const Pack& pack, const Voxel
   return files;
 }
 
-std::vector<std::filesystem::path> run_mesh_stage(const Pack& pack, const MeshSection& section,
-                                                  const std::filesystem::path& folder, Progress& progress) {
+mesh::MeshOptions mesh_options(const MeshSection& section) {
   mesh::MeshOptions options;
   options.backend = mesh::parse_backend(section.backend);
   options.element_size = section.element_size;
@@ -164,13 +163,19 @@ std::vector<std::filesystem::path> run_mesh_stage(const Pack& pack, const MeshSe
   options.elements_per_circle = section.elements_per_circle.value_or(options.elements_per_circle);
   options.interface_grading = section.interface_grading.value_or(options.interface_grading);
   options.conserve_particle_volume = section.conserve_particle_volume.value_or(options.conserve_particle_volume);
+  return options;
+}
+
+std::vector<std::filesystem::path> run_mesh_stage(const Pack& pack, const MeshSection& section,
+                                                  const std::filesystem::path& folder, Progress& progress) {
+  const mesh::MeshOptions options = mesh_options(section);
   progress.start("meshing");
   const mesh::MeshResult result = mesh::mesh_pack(pack, options, progress);
   progress.finish();
   spdlog::info("mesh: {} tetrahedra in {:.1f} s, min dihedral {:.2f} deg, {} inverted", result.quality.tets,
                result.seconds, result.quality.min_dihedral_deg, result.quality.inverted);
   std::filesystem::create_directories(folder);
-  const auto files = exporters::write_meshes(folder, "pack", result, section.formats);
+  const auto files = exporters::write_meshes(folder, "pack", result, section.formats, options);
   spdlog::info("mesh: {} files in {}", files.size(), folder.string());
   return files;
 }

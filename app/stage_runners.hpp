@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "app/scene.hpp"
+#include "mesh/mesh_options.hpp"
 #include "packer/pack.hpp"
 #include "packer/progress.hpp"
 
@@ -33,8 +34,13 @@ std::vector<std::filesystem::path> run_agglomeration_stage(const Pack& pack, con
 std::vector<std::filesystem::path> run_voxel_stage(const Pack& pack, const VoxelSection& section,
                                                    const std::filesystem::path& folder, Progress& progress);
 
+/// The mesh stage's options from the scene's [mesh] section: each key given, MeshOptions's
+/// default for each key left out. @throws ScenarioError for an unknown backend or gap policy
+mesh::MeshOptions mesh_options(const MeshSection& section);
+
 /// A conformal tetrahedral mesh of @p pack into @p folder, in the section's formats (pack.msh,
-/// pack.xdmf, pack_openfoam/, pack.vtu, and pack_mesh_report.txt). @return the files written
+/// pack.xdmf, pack_openfoam/, pack.vtu, and pack_mesh_report.txt, which opens with the options used).
+/// @return the files written
 std::vector<std::filesystem::path> run_mesh_stage(const Pack& pack, const MeshSection& section,
                                                   const std::filesystem::path& folder, Progress& progress);
 

@@ -19,9 +19,32 @@ MeshFormat parse_mesh_format(std::string_view name) {
   throw ScenarioError("mesh format must be one of openfoam, xdmf, msh41, msh22, vtu, not \"" + std::string(name) + "\"");
 }
 
-void write_mesh_report(const std::filesystem::path& path, const mesh::MeshResult& r) {
+namespace {
+
+const char* backend_name(mesh::MeshBackend b) { return b == mesh::MeshBackend::cgal ? "cgal" : "gmsh"; }
+const char* volume_mesher_name(mesh::VolumeMesher m) { return m == mesh::VolumeMesher::hxt ? "hxt" : "delaunay"; }
+
+// The settings the mesh was made with, as the scene's [mesh] keys name them (docs/scene-format.md).
+void put_settings(fmt::memory_buffer& out, const mesh::MeshOptions& o) {
+  put(out, "backend = {}\nelement_size = {}\n", backend_name(o.backend), o.element_size);
+  if (o.min_gap) {
+    put(out, "min_gap_requested = {}\n", *o.min_gap);
+  } else {
+    put(out, "min_gap_requested = auto\n");  // from the element size and the volume budget
+  }
+  put(out, "cutoff_diameter = {}\nelements_per_circle = {}\ninterface_grading = {}\nconserve_particle_volume = {}\n"
+      "volume_mesher = {}\noptimize = {}\n",
+      o.cutoff_diameter, o.elements_per_circle, o.interface_grading, o.conserve_particle_volume,
+      volume_mesher_name(o.volume_mesher), o.optimize);
+}
+
+}  // namespace
+
+void write_mesh_report(const std::filesystem::path& path, const mesh::MeshResult& r,
+                       const std::optional<mesh::MeshOptions>& options) {
   fmt::memory_buffer out;
   put(out, "# packforge mesh report (lengths in {})\n", unit_name(r.mesh.unit));
+  if (options) put_settings(out, *options);
   put(out, "unit = {}\nnodes = {}\ntetrahedra = {}\ntriangles = {}\nperiodic_pairs = {}\n", unit_name(r.mesh.unit),
       r.mesh.nodes.size(), r.mesh.tets.size(), r.mesh.triangles.size(), r.mesh.periodic_pairs.size());
   put(out, "min_gap = {}\nparticles_shrunk = {}\nparticles_cut_off = {}\nparticles_dropped = {}\n", r.gaps.min_gap, r.gaps.shrunk,
@@ -77,7 +100,8 @@ void write_mesh_report(const std::filesystem::path& path, const mesh::MeshResult
 }
 
 std::vector<std::filesystem::path> write_meshes(const std::filesystem::path& folder, const std::string& stem,
-                                                const mesh::MeshResult& result, const std::vector<std::string>& formats) {
+                                                const mesh::MeshResult& result, const std::vector<std::string>& formats,
+                                                const std::optional<mesh::MeshOptions>& options) {
   std::vector<MeshFormat> parsed;
   for (const auto& f : formats) parsed.push_back(parse_mesh_format(f));  // all names checked before writing
   std::error_code error;
@@ -97,7 +121,7 @@ std::vector<std::filesystem::path> write_meshes(const std::filesystem::path& fol
     }
   }
   written.push_back(folder / (stem + "_mesh_report.txt"));
-  write_mesh_report(written.back(), result);
+  write_mesh_report(written.back(), result, options);
   return written;
 }
 

@@ -11,10 +11,12 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "mesh/mesh_options.hpp"
 #include "mesh/mesh_pack.hpp"
 #include "mesh/tet_mesh.hpp"
 
@@ -51,15 +53,21 @@ void write_openfoam(const std::filesystem::path& case_folder, const mesh::TetMes
 
 /// A text record of the mesh run: unit, min_gap, volume fractions before and after the gap
 /// policy per material, volumes, quality figures; under the merge policy the necks, bodies and
-/// the pairs shrunk instead, and each material's fraction in necks. @throws IoError when writing fails
-void write_mesh_report(const std::filesystem::path& path, const mesh::MeshResult& result);
+/// the pairs shrunk instead, and each material's fraction in necks.
+/// @param options the options the mesh was made with: when given, the report opens with them
+///   (every setting as used, defaults filled in), so that a mesh can be remade from its report
+/// @throws IoError when writing fails
+void write_mesh_report(const std::filesystem::path& path, const mesh::MeshResult& result,
+                       const std::optional<mesh::MeshOptions>& options = std::nullopt);
 
 /// Writes @p formats of @p result into @p folder as STEM.msh (msh41), STEM_v22.msh (msh22),
 /// STEM.vtu, STEM.xdmf (+ STEM_facets.xdmf, STEM.h5, STEM_facets.h5), STEM_openfoam/ (openfoam), and always
 /// STEM_mesh_report.txt. @return the paths written (folders for openfoam)
 /// @throws ScenarioError for an unknown format; IoError when writing fails
+/// @param options as write_mesh_report's
 std::vector<std::filesystem::path> write_meshes(const std::filesystem::path& folder, const std::string& stem,
                                                 const mesh::MeshResult& result,
-                                                const std::vector<std::string>& formats);
+                                                const std::vector<std::string>& formats,
+                                                const std::optional<mesh::MeshOptions>& options = std::nullopt);
 
 }  // namespace packforge::exporters

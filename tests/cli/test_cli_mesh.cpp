@@ -73,4 +73,50 @@ TEST(MeshCommand, TheSceneAcceptsTheMergePolicy) {
       << o.output;
 }
 
+// The value of "key = value" in a report, or "" when the key is missing.
+std::string report_value(const std::string& report, const std::string& key) {
+  const std::string head = "\n" + key + " = ";
+  const auto at = report.find(head);
+  if (at == std::string::npos) return "";
+  const auto from = at + head.size();
+  return report.substr(from, report.find('\n', from) - from);
+}
+
+// The [mesh] keys travel from the scene through `packforge run` to the mesher: the report opens
+// with the settings used, and the settings act (no volume step when it is off; the default
+// step makes the particle volume exact).
+TEST(MeshCommand, TheScenesMeshKeysReachTheMesher) {
+  const auto mesh_report = [](const std::string& name, const std::string& keys) {
+    const fs::path dir = scratch(name);
+    const fs::path scene = dir / "scene.toml";
+    std::ofstream(scene) << "[scene]\nunit = \"um\"\noutput = \"out\"\n"
+                            "[domain]\nkind = \"periodic_box\"\nsize = [100, 100, 100]\n"
+                            "[[species]]\nmaterial = \"AP\"\ndiameter = 30\ncount = 4\n"
+                            "[packing]\nseed = 1\ntarget_fraction = 0.05\n"
+                            "[mesh]\nelement_size = 12\nformats = [\"vtu\"]\n" + keys;
+    const auto o = run_packforge("run " + scene.string());
+    EXPECT_EQ(o.exit_code, 0) << o.output;
+    return text_of(dir / "out/mesh/pack_mesh_report.txt");
+  };
+  const std::string set = mesh_report("keys", "elements_per_circle = 9\ninterface_grading = 0.125\n"
+                                              "conserve_particle_volume = false\ncutoff_diameter = 2\n");
+  EXPECT_EQ(report_value(set, "backend"), "gmsh") << set;
+  EXPECT_EQ(report_value(set, "element_size"), "12");
+  EXPECT_EQ(report_value(set, "elements_per_circle"), "9");
+  EXPECT_EQ(report_value(set, "interface_grading"), "0.125");
+  EXPECT_EQ(report_value(set, "conserve_particle_volume"), "false");
+  EXPECT_EQ(report_value(set, "cutoff_diameter"), "2");
+  EXPECT_EQ(report_value(set, "min_gap_requested"), "auto");
+  EXPECT_EQ(report_value(set, "conserved_particles"), "0");
+  // Without the step an inscribed polyhedron is short of its sphere's volume by more than 1 %.
+  EXPECT_LT(std::stod(report_value(set, "material.AP.volume_error")), -0.01) << set;
+
+  const std::string defaults = mesh_report("defaults", "");
+  EXPECT_EQ(report_value(defaults, "elements_per_circle"), "12") << defaults;
+  EXPECT_EQ(report_value(defaults, "interface_grading"), "0.3");
+  EXPECT_EQ(report_value(defaults, "conserve_particle_volume"), "true");
+  EXPECT_EQ(report_value(defaults, "conserved_particles"), "4");
+  EXPECT_LT(std::abs(std::stod(report_value(defaults, "material.AP.volume_error"))), 1e-9) << defaults;
+}
+
 }  // namespace

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "app/scene.hpp"
+#include "app/stage_runners.hpp"
 #include "packer/errors.hpp"
 
 namespace packforge::app {
@@ -134,6 +135,49 @@ shielding = true
   EXPECT_EQ(s.mesh->interface_grading, 0.0);
   EXPECT_EQ(s.mesh->conserve_particle_volume, false);
   EXPECT_TRUE(s.agglomeration->shielding);
+}
+
+// Every [mesh] key reaches the mesh stage's options, each with a value other than its default
+// (so that a key dropped on the way would show), and a key left out keeps MeshOptions's default.
+TEST(Scene, MeshKeysReachTheMeshOptions) {
+  const std::string species = "[[species]]\nmaterial = \"AP\"\ndiameter = 20\ncount = 4\n";
+  const Scene given = parse(species, R"(
+[mesh]
+element_size = 7
+backend = "cgal"
+min_gap = 0.25
+gap_policy = "merge"
+cutoff_diameter = 3
+elements_per_circle = 9
+interface_grading = 0.125
+conserve_particle_volume = false
+)");
+  ASSERT_TRUE(given.mesh);
+  const mesh::MeshOptions o = mesh_options(*given.mesh);
+  const mesh::MeshOptions defaults;
+  EXPECT_EQ(o.element_size, 7.0);
+  EXPECT_EQ(o.backend, mesh::MeshBackend::cgal);
+  ASSERT_TRUE(o.min_gap);
+  EXPECT_EQ(*o.min_gap, 0.25);
+  EXPECT_EQ(o.gap_policy, mesh::GapPolicy::merge);
+  EXPECT_EQ(o.cutoff_diameter, 3.0);
+  EXPECT_EQ(o.elements_per_circle, 9.0);
+  EXPECT_NE(o.elements_per_circle, defaults.elements_per_circle);
+  EXPECT_EQ(o.interface_grading, 0.125);
+  EXPECT_NE(o.interface_grading, defaults.interface_grading);
+  EXPECT_FALSE(o.conserve_particle_volume);
+  EXPECT_NE(o.conserve_particle_volume, defaults.conserve_particle_volume);
+
+  const Scene bare = parse(species, "[mesh]\nelement_size = 7\n");
+  ASSERT_TRUE(bare.mesh);
+  const mesh::MeshOptions d = mesh_options(*bare.mesh);
+  EXPECT_EQ(d.backend, defaults.backend);
+  EXPECT_FALSE(d.min_gap);
+  EXPECT_EQ(d.gap_policy, defaults.gap_policy);
+  EXPECT_EQ(d.cutoff_diameter, 0.0);
+  EXPECT_EQ(d.elements_per_circle, defaults.elements_per_circle);
+  EXPECT_EQ(d.interface_grading, defaults.interface_grading);
+  EXPECT_EQ(d.conserve_particle_volume, defaults.conserve_particle_volume);
 }
 
 struct BadScene {
