@@ -112,7 +112,7 @@ fields = ["volume_fraction", "conductivity"]
 [mesh]
 element_size = 0.1
 backend = "cgal"
-elements_per_circle = 12
+elements_per_circle = 14
 interface_grading = 0
 conserve_particle_volume = false
 [agglomeration]
@@ -131,7 +131,7 @@ shielding = true
   ASSERT_TRUE(s.stats && s.voxels && s.mesh && s.agglomeration);
   EXPECT_EQ(s.stats->contact_x, (std::vector<double>{1.01, 1.1}));
   EXPECT_EQ(s.mesh->backend, "cgal");
-  EXPECT_EQ(s.mesh->elements_per_circle, 12.0);
+  EXPECT_EQ(s.mesh->elements_per_circle, 14.0);
   EXPECT_EQ(s.mesh->interface_grading, 0.0);
   EXPECT_EQ(s.mesh->conserve_particle_volume, false);
   EXPECT_TRUE(s.agglomeration->shielding);
