@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 /// @file Gap sites from the near pairs (PairSearch) and the periodic faces, edges and corners;
-/// sizes by a hash grid.
+/// sizes by a uniform grid of the sites.
 #include "mesh/gap_sizing.hpp"
 
 #include <algorithm>
@@ -12,7 +12,7 @@ namespace packforge::mesh {
 
 GapSizing::GapSizing(const Pack& pack, const GapDecision& decision, double element_size, double floor_fraction,
                      double floor_gaps)
-    : domain_(pack.domain), h_(element_size), floor_(floor_fraction * element_size), cell_(element_size) {
+    : domain_(pack.domain), h_(element_size), floor_(floor_fraction * element_size), cell_(0.25 * element_size) {
   if (decision.min_gap > 0) floor_ = std::min(floor_, floor_gaps * decision.min_gap);
   std::vector<Site> found;
   if (pack.size() > 1) {
@@ -54,48 +54,67 @@ GapSizing::GapSizing(const Pack& pack, const GapDecision& decision, double eleme
       }
     }
   }
+  // Cells at least as wide as the largest reach sqrt(r_red (h - 2 g)) of a site: beyond it
+  // rho^2 >= r_red (h - 2 g), so the site's size 2 (g + rho^2 / (2 r_red)) >= h cannot lower the
+  // minimum, and the 27 cells around a point see every site that can. No narrower than h / 4
+  // (the grid stays small when every gap is near h / 2), and coarsened if it would exceed 2^22 cells.
   for (const auto& s : found) cell_ = std::max(cell_, std::sqrt(s.r_red * std::max(h_ - 2 * s.gap, 0.0)));
-  for (const auto& s : found) add(s);
+  periodic_ = domain_.periodic_axes();
+  lower_ = domain_.lower();
+  const Vec3 e = domain_.edge_lengths();
+  for (;;) {
+    double total = 1;
+    for (int a = 0; a < 3; ++a) {
+      cells_[a] = std::max(1, static_cast<int>(std::floor(e[a] / cell_)));
+      cell_width_[a] = e[a] / cells_[a];
+      total *= cells_[a];
+    }
+    if (total <= 4194304.0) break;
+    cell_ *= 1.25;
+  }
+  // Counting sort of the sites by cell.
+  auto flat = [this](const Vec3& x) {
+    return (static_cast<std::size_t>(cell_along(x, 2)) * cells_[1] + cell_along(x, 1)) * cells_[0] + cell_along(x, 0);
+  };
+  cell_start_.assign(static_cast<std::size_t>(cells_[0]) * cells_[1] * cells_[2] + 1, 0);
+  for (const auto& s : found) ++cell_start_[flat(s.centre) + 1];
+  for (std::size_t k = 1; k < cell_start_.size(); ++k) cell_start_[k] += cell_start_[k - 1];
+  std::vector<std::uint32_t> next(cell_start_.begin(), cell_start_.end() - 1);
+  sites_.resize(found.size());
+  for (const auto& s : found) sites_[next[flat(s.centre)]++] = s;
 }
 
-std::int64_t GapSizing::key(int i, int j, int k) const {
-  return (static_cast<std::int64_t>(i) * 73856093) ^ (static_cast<std::int64_t>(j) * 19349663) ^
-         (static_cast<std::int64_t>(k) * 83492791);
-}
-
-void GapSizing::add(const Site& site) {
-  const Vec3& centre = site.centre;
-  const auto index = static_cast<std::uint32_t>(sites_.size());
-  sites_.push_back(site);
-  grid_.emplace(key(static_cast<int>(std::floor(centre.x / cell_)), static_cast<int>(std::floor(centre.y / cell_)),
-                    static_cast<int>(std::floor(centre.z / cell_))),
-                index);
+int GapSizing::cell_along(const Vec3& x, int a) const {
+  return std::clamp(static_cast<int>(std::floor((x[a] - lower_[a]) / cell_width_[a])), 0, cells_[a] - 1);
 }
 
 double GapSizing::size_at(const Vec3& x) const {
   double size = h_;
   if (sites_.empty()) return size;
   const Vec3 p = domain_.wrap(x);
-  const int ci = static_cast<int>(std::floor(p.x / cell_)), cj = static_cast<int>(std::floor(p.y / cell_)),
-            ck = static_cast<int>(std::floor(p.z / cell_));
-  // Sites across a periodic face sit in cells at the other end of the grid: visit the wrapped
-  // neighbours too (the grid is in wrapped coordinates).
-  const Vec3 e = domain_.edge_lengths();
-  const auto periodic = domain_.periodic_axes();
-  const int n[3] = {static_cast<int>(std::floor(e.x / cell_)), static_cast<int>(std::floor(e.y / cell_)),
-                    static_cast<int>(std::floor(e.z / cell_))};
-  auto wrap_cell = [&](int c, int a) {
-    if (!periodic[a]) return c;
-    if (c < 0) return n[a];
-    if (c > n[a]) return 0;
-    return c;
-  };
-  for (int di = -1; di <= 1; ++di)
-    for (int dj = -1; dj <= 1; ++dj)
-      for (int dk = -1; dk <= 1; ++dk) {
-        auto range = grid_.equal_range(key(wrap_cell(ci + di, 0), wrap_cell(cj + dj, 1), wrap_cell(ck + dk, 2)));
-        for (auto it = range.first; it != range.second; ++it) {
-          const Site& s = sites_[it->second];
+  // The distinct neighbouring cells per axis: wrapped on a periodic axis (sites across a
+  // periodic face sit at the other end of the grid), cut at the ends of the others.
+  std::array<std::array<int, 3>, 3> around{};
+  std::array<int, 3> count{};
+  for (int a = 0; a < 3; ++a) {
+    const int c = cell_along(p, a);
+    for (int d = -1; d <= 1; ++d) {
+      int n = c + d;
+      if (periodic_[a]) {
+        n = (n % cells_[a] + cells_[a]) % cells_[a];
+      } else if (n < 0 || n >= cells_[a]) {
+        continue;
+      }
+      if (std::find(around[a].begin(), around[a].begin() + count[a], n) == around[a].begin() + count[a])
+        around[a][count[a]++] = n;
+    }
+  }
+  for (int i = 0; i < count[0]; ++i)
+    for (int j = 0; j < count[1]; ++j)
+      for (int k = 0; k < count[2]; ++k) {
+        const std::size_t cell = (static_cast<std::size_t>(around[2][k]) * cells_[1] + around[1][j]) * cells_[0] + around[0][i];
+        for (std::uint32_t q = cell_start_[cell]; q < cell_start_[cell + 1]; ++q) {
+          const Site& s = sites_[q];
           const double rho2 = norm2(domain_.minimum_image(p - s.centre));
           size = std::min(size, std::max(s.floor, 2 * (s.gap + rho2 / (2 * s.r_red))));
         }

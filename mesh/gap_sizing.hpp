@@ -3,9 +3,9 @@
 /// particle and a periodic face, edge or corner it nearly touches (or crosses shallowly).
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 #include "mesh/gap_policy.hpp"
@@ -13,7 +13,8 @@
 
 namespace packforge::mesh {
 
-/// Target element size near thin gaps, world units, evaluated in O(1) through a hash grid.
+/// Target element size near thin gaps, world units, evaluated in O(1) through a uniform grid of
+/// the gap sites (CSR lists over the cells that hold sites).
 ///
 /// The tetrahedra bridging a gap of local width w between surface triangles of size s have
 /// dihedral angles of order w / s, so the size is held at s = 2 w(rho), where
@@ -47,13 +48,20 @@ class GapSizing {
     double gap, r_red;
     double floor;  // the smallest size here, world units
   };
-  void add(const Site& site);
-  std::int64_t key(int i, int j, int k) const;
+  /// The grid cell of @p x along axis @p a (clamped to the grid).
+  int cell_along(const Vec3& x, int a) const;
 
   const Domain& domain_;
   double h_, floor_, cell_;
-  std::vector<Site> sites_;
-  std::unordered_multimap<std::int64_t, std::uint32_t> grid_;
+  std::array<bool, 3> periodic_{};
+  Vec3 lower_;
+  // The domain's box in cells of width cell_width_ >= cell_ that divide its edges exactly, so
+  // that on a periodic axis the last cell's neighbour is the first (a partial last cell would
+  // put a site just across the face two cells away).
+  std::array<int, 3> cells_{1, 1, 1};
+  std::array<double, 3> cell_width_{1, 1, 1};
+  std::vector<Site> sites_;          // ordered by cell
+  std::vector<std::uint32_t> cell_start_;  // sites of grid cell k: sites_[cell_start_[k] .. cell_start_[k + 1])
 };
 
 }  // namespace packforge::mesh

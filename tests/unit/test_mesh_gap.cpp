@@ -3,6 +3,7 @@
 /// cutoff and blended binder) and the element quality measures, without a meshing library.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -142,6 +143,70 @@ TEST(GapSizing, RefinesAtAPeriodicEdgeASphereNearlyTouches) {
   for (const Vec3& x : {Vec3{0, 0, 5}, Vec3{10, 0, 5}, Vec3{10, 10, 5}}) EXPECT_NEAR(sizing.size_at(x), 0.1, 1e-9);
   EXPECT_NEAR(sizing.size_at({0, 0, 5.3}), 2 * (0.05 + 0.09 / 2), 1e-9);
 }
+
+// O(N^2) oracle of GapSizing: the size rule of gap_sizing.hpp over every pair gap and every
+// sphere's periodic faces, edges and corners, with no grid.
+double gap_size_brute_force(const Pack& pack, const GapDecision& d, double h, const Vec3& x) {
+  const Domain& domain = pack.domain;
+  double floor = 0.25 * h;
+  if (d.min_gap > 0) floor = std::min(floor, GapSizing::kFloorGaps * d.min_gap);
+  double size = h;
+  auto site = [&](const Vec3& centre, double gap, double r_red, double site_floor) {
+    const double rho2 = norm2(domain.minimum_image(domain.wrap(x) - centre));
+    size = std::min(size, std::max(site_floor, 2 * (gap + rho2 / (2 * r_red))));
+  };
+  for (std::size_t i = 0; i < pack.size(); ++i) {
+    if (d.radii[i] <= 0) continue;
+    for (std::size_t j = i + 1; j < pack.size(); ++j) {
+      if (d.radii[j] <= 0) continue;
+      const Vec3 between = domain.minimum_image(pack.centres[j] - pack.centres[i]);
+      const double distance = norm(between), gap = distance - d.radii[i] - d.radii[j];
+      if (gap >= 0.5 * h) continue;
+      site(domain.wrap(pack.centres[i] + between * ((d.radii[i] + 0.5 * gap) / distance)), gap,
+           d.radii[i] * d.radii[j] / (d.radii[i] + d.radii[j]), floor);
+    }
+    const auto periodic = domain.periodic_axes();
+    const Vec3 c = domain.wrap(pack.centres[i]), lo = domain.lower(), up = domain.upper();
+    for (int mask = 1; mask < 8; ++mask)
+      for (int ends = 0; ends < 8; ++ends) {
+        bool usable = (ends & ~mask) == 0;
+        Vec3 foot = c;
+        for (int a = 0; a < 3; ++a) {
+          if (!(mask >> a & 1)) continue;
+          usable = usable && periodic[a];
+          foot[a] = (ends >> a & 1) ? up[a] : lo[a];
+        }
+        const double gap = std::abs(norm(c - foot) - d.radii[i]);
+        if (usable && gap < 0.5 * h) site(domain.wrap(foot), gap, d.radii[i], 0.0);
+      }
+  }
+  return size;
+}
+
+class GapSizingDomains : public ::testing::TestWithParam<std::string> {};
+
+// The grid sees every site that can lower the size: the same sizes as the oracle at random
+// points, across periodic faces too, with gaps between pairs and to faces of every width.
+TEST_P(GapSizingDomains, GridGivesTheBruteForceSizes) {
+  const Pack pack = testing::random_pack(testing::test_domain(GetParam()), 17, 60, 0.5, 1.3);
+  const double h = 1.5;
+  const GapDecision d = apply_gap_policy(pack, {.element_size = h, .min_gap = 0.0});
+  const GapSizing sizing(pack, d, h);
+  ASSERT_GT(sizing.sites(), 20u);
+  Random random(5);
+  const Vec3 lo = pack.domain.lower(), up = pack.domain.upper();
+  std::size_t refined = 0;
+  for (int k = 0; k < 4000; ++k) {
+    const Vec3 x{random.uniform(lo.x, up.x), random.uniform(lo.y, up.y), random.uniform(lo.z, up.z)};
+    const double expected = gap_size_brute_force(pack, d, h, x);
+    ASSERT_NEAR(sizing.size_at(x), expected, 1e-12) << "at (" << x.x << ", " << x.y << ", " << x.z << ")";
+    refined += expected < h;
+  }
+  EXPECT_GT(refined, 100u);  // the points probe the gaps, not only the bulk at h
+}
+
+INSTANTIATE_TEST_SUITE_P(Domains, GapSizingDomains,
+                         ::testing::Values("periodic_box", "rigid_box", "cylinder_periodic", "cylinder_rigid"));
 
 TEST(Quality, RegularTetrahedron) {
   const Vec3 a{1, 1, 1}, b{1, -1, -1}, c{-1, 1, -1}, d{-1, -1, 1};
