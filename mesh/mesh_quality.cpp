@@ -15,13 +15,13 @@ Vec3 cross(const Vec3& a, const Vec3& b) {
 
 }  // namespace
 
-std::array<double, 6> dihedral_angles(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+std::array<double, 6> dihedral_cosines(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
   const Vec3 p[4] = {a, b, c, d};
   // The angle at edge (i, j) is between the faces containing it, opposite vertices k and l:
   // pi minus the angle between the outward normals of the faces opposite k and l.
   static constexpr int edges[6][4] = {{0, 1, 2, 3}, {0, 2, 1, 3}, {0, 3, 1, 2},
                                       {1, 2, 0, 3}, {1, 3, 0, 2}, {2, 3, 0, 1}};
-  std::array<double, 6> angles{};
+  std::array<double, 6> cosines{};
   for (int e = 0; e < 6; ++e) {
     const Vec3& pi = p[edges[e][0]];
     const Vec3& pj = p[edges[e][1]];
@@ -33,10 +33,20 @@ std::array<double, 6> dihedral_angles(const Vec3& a, const Vec3& b, const Vec3& 
     const Vec3 u = (pk - pi) - edge * (dot(pk - pi, edge) / e2);
     const Vec3 v = (pl - pi) - edge * (dot(pl - pi, edge) / e2);
     const double denominator = norm(u) * norm(v);
-    const double cosine = denominator > 0 ? std::clamp(dot(u, v) / denominator, -1.0, 1.0) : 1.0;
-    angles[e] = std::acos(cosine);
+    cosines[e] = denominator > 0 ? std::clamp(dot(u, v) / denominator, -1.0, 1.0) : 1.0;
   }
+  return cosines;
+}
+
+std::array<double, 6> dihedral_angles(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  std::array<double, 6> angles = dihedral_cosines(a, b, c, d);
+  for (double& x : angles) x = std::acos(x);
   return angles;
+}
+
+double smallest_dihedral_angle(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
+  const auto cosines = dihedral_cosines(a, b, c, d);
+  return std::acos(*std::max_element(cosines.begin(), cosines.end()));
 }
 
 double radius_ratio(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
@@ -59,11 +69,11 @@ QualityReport measure_quality(const TetMesh& mesh) {
     const auto& v = mesh.tets[t];
     const Vec3 &a = mesh.nodes[v[0]], &b = mesh.nodes[v[1]], &c = mesh.nodes[v[2]], &d = mesh.nodes[v[3]];
     if (tet_volume(mesh, t) <= 0) ++q.inverted;
-    for (double angle : dihedral_angles(a, b, c, d)) {
-      const double deg = angle * 180 / std::numbers::pi;
-      q.min_dihedral_deg = std::min(q.min_dihedral_deg, deg);
-      q.max_dihedral_deg = std::max(q.max_dihedral_deg, deg);
-    }
+    // The extreme angles from the extreme cosines (acos decreases): two acos per tetrahedron.
+    const auto cosines = dihedral_cosines(a, b, c, d);
+    const auto [smallest, largest] = std::minmax_element(cosines.begin(), cosines.end());
+    q.min_dihedral_deg = std::min(q.min_dihedral_deg, std::acos(*largest) * 180 / std::numbers::pi);
+    q.max_dihedral_deg = std::max(q.max_dihedral_deg, std::acos(*smallest) * 180 / std::numbers::pi);
     const double rho = radius_ratio(a, b, c, d);
     q.min_radius_ratio = std::min(q.min_radius_ratio, rho);
     sum += rho;

@@ -22,8 +22,16 @@ struct QualityReport {
   std::array<std::size_t, 10> radius_ratio_histogram{};
 };
 
+/// The cosines of the six dihedral angles of a tetrahedron (a, b, c, d), in [-1, 1] (1 where an
+/// edge or a face is degenerate).
+std::array<double, 6> dihedral_cosines(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
+
 /// The six dihedral angles of a tetrahedron (a, b, c, d), in radians.
 std::array<double, 6> dihedral_angles(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
+
+/// The smallest dihedral angle of (a, b, c, d), radians: the arc cosine of the largest cosine,
+/// one acos instead of six (acos is decreasing, so the value is the minimum of dihedral_angles).
+double smallest_dihedral_angle(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 
 /// 3 r_in / r_circ of a tetrahedron: 1 when regular, 0 when flat (Shewchuk's "radius ratio").
 double radius_ratio(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);

@@ -71,9 +71,7 @@ class Improver {
     const double longest2 = std::max({norm2(pb - pa), norm2(pc - pa), norm2(pd - pa), norm2(pc - pb), norm2(pd - pb),
                                       norm2(pd - pc)});
     if (!(six_volume > 1e-12 * longest2 * std::sqrt(longest2))) return -1;
-    double q = std::numbers::pi;
-    for (double angle : dihedral_angles(pa, pb, pc, pd)) q = std::min(q, angle);
-    return q;
+    return smallest_dihedral_angle(pa, pb, pc, pd);
   }
   double quality(const Tet& t) const { return quality(t[0], t[1], t[2], t[3]); }
   double quality(std::size_t t) const { return quality(mesh_.tets[t]); }

@@ -55,11 +55,6 @@ double signed_volume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
   return (u.x * (v.y * w.z - v.z * w.y) - u.y * (v.x * w.z - v.z * w.x) + u.z * (v.x * w.y - v.y * w.x)) / 6.0;
 }
 
-double smallest_dihedral(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {
-  const auto angles = dihedral_angles(a, b, c, d);
-  return *std::min_element(angles.begin(), angles.end());
-}
-
 /// Union-find over the periodic pairs: nodes related by translations across the faces.
 class PeriodicGroups {
  public:
@@ -295,7 +290,7 @@ VolumeConservationReport conserve_particle_volumes(TetMesh& mesh, const std::vec
           // A tetrahedron already below a bound must not get worse than it is.
           const auto& v = mesh.tets[t];
           const Vec3 &a = mesh.nodes[v[0]], &b = mesh.nodes[v[1]], &c = mesh.nodes[v[2]], &d = mesh.nodes[v[3]];
-          threshold[t] = std::min(bound, smallest_dihedral(a, b, c, d));
+          threshold[t] = std::min(bound, smallest_dihedral_angle(a, b, c, d));
           ratio_threshold[t] = std::min(ratio_bound, radius_ratio(a, b, c, d));
         }
       }
@@ -308,7 +303,7 @@ VolumeConservationReport conserve_particle_volumes(TetMesh& mesh, const std::vec
         x[k] = mesh.nodes[n];
         if (const std::int32_t m = mover_of[n]; m >= 0 && m != skip && movers[m].active) x[k] += movers[m].move * alpha;
       }
-      return signed_volume(x[0], x[1], x[2], x[3]) > 0 && smallest_dihedral(x[0], x[1], x[2], x[3]) >= threshold[t] &&
+      return signed_volume(x[0], x[1], x[2], x[3]) > 0 && smallest_dihedral_angle(x[0], x[1], x[2], x[3]) >= threshold[t] &&
              radius_ratio(x[0], x[1], x[2], x[3]) >= ratio_threshold[t];
     };
     // The tetrahedra that break the bound at alpha.

@@ -208,6 +208,22 @@ TEST_P(GapSizingDomains, GridGivesTheBruteForceSizes) {
 INSTANTIATE_TEST_SUITE_P(Domains, GapSizingDomains,
                          ::testing::Values("periodic_box", "rigid_box", "cylinder_periodic", "cylinder_rigid"));
 
+// One acos of the largest cosine is the smallest of the six angles, bit for bit (the sliver
+// removal and the volume step compare these values, so the meshes stay the same), on random
+// tetrahedra from regular to nearly flat, and on a degenerate one.
+TEST(Quality, SmallestDihedralAngleIsTheMinimumOfTheSix) {
+  Random random(11);
+  for (int k = 0; k < 20000; ++k) {
+    const double flat = k % 2 == 0 ? 1.0 : std::pow(10.0, -random.uniform(0, 8));
+    auto point = [&] { return Vec3{random.uniform(-1, 1), random.uniform(-1, 1), flat * random.uniform(-1, 1)}; };
+    const Vec3 a = point(), b = point(), c = point(), d = point();
+    const auto angles = dihedral_angles(a, b, c, d);
+    ASSERT_EQ(smallest_dihedral_angle(a, b, c, d), *std::min_element(angles.begin(), angles.end()));
+  }
+  const Vec3 o{0, 0, 0};
+  EXPECT_EQ(smallest_dihedral_angle(o, o, {1, 0, 0}, {0, 1, 0}), 0.0);
+}
+
 TEST(Quality, RegularTetrahedron) {
   const Vec3 a{1, 1, 1}, b{1, -1, -1}, c{-1, 1, -1}, d{-1, -1, 1};
   for (double angle : dihedral_angles(a, b, c, d)) EXPECT_NEAR(angle, std::acos(1.0 / 3.0), 1e-12);
