@@ -100,6 +100,16 @@ std::uint64_t fnv1a(const void* bytes, std::size_t size, std::uint64_t hash) {
   return hash;
 }
 
+/// One line on stderr (the CSV rows stay on stdout): the invalid pair events of the run and how
+/// many the prediction's runner-up served without a search, of @p events (those of this call).
+void print_event_counters(const PackResult& r, std::uint64_t events) {
+  const auto invalid = static_cast<double>(r.invalid_events);
+  std::fprintf(stderr, "invalid events %llu (%.2f %% of %llu), served by the runner-up %llu (%.1f %%)\n",
+               static_cast<unsigned long long>(r.invalid_events), 100 * invalid / static_cast<double>(events),
+               static_cast<unsigned long long>(events), static_cast<unsigned long long>(r.runner_up_events),
+               r.invalid_events > 0 ? 100 * static_cast<double>(r.runner_up_events) / invalid : 0.0);
+}
+
 /// The fingerprint case (see the file comment). Returns the exit status.
 int fingerprint() {
   const double mono_volume = 3000 * std::numbers::pi / 6 / 0.5;
@@ -174,6 +184,7 @@ int replay(std::size_t n, double t0, std::uint64_t before, std::uint64_t timed, 
               static_cast<unsigned long long>(start.events), r.packing_fraction,
               static_cast<unsigned long long>(events), cpu, 1e6 * cpu / static_cast<double>(events),
               static_cast<double>(events) / cpu, peak_kilobytes());
+  print_event_counters(r, events);
   return 0;
 }
 
@@ -255,5 +266,6 @@ int main(int argc, char** argv) {
               static_cast<unsigned long long>(r.events), static_cast<unsigned long long>(r.collisions),
               static_cast<unsigned long long>(r.passes), cpu, wall, static_cast<double>(r.events) / cpu,
               bytes_per_particle, r.stop_reason.c_str(), r.validation.max_relative_overlap);
+  print_event_counters(r, r.events);
   return r.validation.valid() ? 0 : 1;
 }

@@ -7,6 +7,9 @@ packforge_test(test_ls_units
 packforge_test(test_ls_oracle
   SOURCES unit/test_ls_oracle.cpp
   LIBS packforge::packer)
+packforge_test(test_ls_runner_up
+  SOURCES unit/test_ls_runner_up.cpp
+  LIBS packforge::packer)
 packforge_test(test_ls_pack
   SOURCES unit/test_ls_pack.cpp
   LIBS packforge::packer)

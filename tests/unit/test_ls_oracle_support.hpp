@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 /// @file The brute-force oracle run shared by the fast and the long oracle tests: steps the
-/// engine and checks every binary or wall collision against an O(N^2) search.
+/// engine and checks every binary or wall collision against an O(N^2) search (runner-ups taken
+/// after invalid events among them).
 #pragma once
 
 #include <gtest/gtest.h>
@@ -36,6 +37,7 @@ inline void run_oracle(const OracleCase& c, std::size_t n, double initial_temper
   LsEngine engine(model, start.growth_scale, start.positions, start.velocities);
   // Warm up unchecked until the pack is dense enough for collisions to dominate.
   while (engine.collisions() < 3 * n && !engine.size_limit_reached()) engine.step();
+  const std::uint64_t runner_ups_before = engine.runner_up_events();
   std::size_t checked = 0;
   for (std::size_t k = 0; k < c.events && !engine.size_limit_reached(); ++k) {
     const LsEvent next = engine.peek();
@@ -66,6 +68,8 @@ inline void run_oracle(const OracleCase& c, std::size_t n, double initial_temper
     if (k % 2500 == 2499) engine.resynchronise();  // the rebuilt tree must agree too
   }
   EXPECT_GT(checked, c.events / 20);
+  // The checked events include those that follow a runner-up taken after an invalid event.
+  EXPECT_GT(engine.runner_up_events(), runner_ups_before);
 }
 
 }  // namespace packforge::test
