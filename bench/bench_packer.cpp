@@ -100,14 +100,12 @@ std::uint64_t fnv1a(const void* bytes, std::size_t size, std::uint64_t hash) {
   return hash;
 }
 
-/// One line on stderr (the CSV rows stay on stdout): the invalid pair events of the run and how
-/// many the prediction's runner-up served without a search, of @p events (those of this call).
+/// One line on stderr (the CSV rows stay on stdout): the invalid pair events (a partner changed
+/// course since the prediction; each costs a search) of @p events, those of this call.
 void print_event_counters(const PackResult& r, std::uint64_t events) {
-  const auto invalid = static_cast<double>(r.invalid_events);
-  std::fprintf(stderr, "invalid events %llu (%.2f %% of %llu), served by the runner-up %llu (%.1f %%)\n",
-               static_cast<unsigned long long>(r.invalid_events), 100 * invalid / static_cast<double>(events),
-               static_cast<unsigned long long>(events), static_cast<unsigned long long>(r.runner_up_events),
-               r.invalid_events > 0 ? 100 * static_cast<double>(r.runner_up_events) / invalid : 0.0);
+  std::fprintf(stderr, "invalid events %llu (%.2f %% of %llu)\n", static_cast<unsigned long long>(r.invalid_events),
+               100 * static_cast<double>(r.invalid_events) / static_cast<double>(events),
+               static_cast<unsigned long long>(events));
 }
 
 /// The fingerprint case (see the file comment). Returns the exit status.

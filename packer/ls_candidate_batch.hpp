@@ -58,21 +58,6 @@ struct CandidateBatch {
 void contact_times(const LsBody* bodies, std::uint32_t pad_id, CandidateBatch& batch, const PairQuery& query,
                    double* times);
 
-/// The two earliest contacts of a search: times relative to now, each with its place in the
-/// search order (lower first among equal times).
-struct EarliestTwo {
-  double time[2];  ///< the earliest, the second earliest (+infinity when none)
-  int order[2];    ///< a batch entry's index k >= 0, or a negative place given by the caller
-};
-
-/// The contact times of contact_times() for the entries of @p batch other than @p self, merged
-/// into @p two: on return it holds the two earliest of its entries on entry and of the batch's,
-/// by (time, order), batch entry k having order k (so the caller's entries, with negative
-/// orders, win ties). The batch is padded as by contact_times() (with @p self).
-/// @param bodies the particle states, indexed by id
-void earliest_contacts(const LsBody* bodies, std::uint32_t self, CandidateBatch& batch, const PairQuery& query,
-                       EarliestTwo& two);
-
 /// Which kernel contact_times() runs on this CPU: "avx2" or "scalar" (for benchmarks and
 /// reports; both give the same results).
 const char* contact_kernel();

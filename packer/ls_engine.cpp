@@ -29,13 +29,6 @@ constexpr double kTopCellMargin = 1.02;
 constexpr std::size_t kCellsPerParticleOneSize = 4;
 constexpr std::size_t kCellsPerParticle = 16;
 
-/// The periodic image through which a candidate is seen, as one byte: per axis the sign of the
-/// shift (-1, 0, +1) plus one, in base 3.
-std::uint8_t image_code(const CandidateBatch& b, int k) {
-  auto digit = [](double shift) { return shift > 0 ? 2 : shift < 0 ? 0 : 1; };
-  return static_cast<std::uint8_t>(digit(b.shift_x[k]) + 3 * digit(b.shift_y[k]) + 9 * digit(b.shift_z[k]));
-}
-
 double squared_distance_to_box(const Vec3& p, const Vec3& lo, const Vec3& hi) {
   double d2 = 0;
   for (int a = 0; a < 3; ++a) {
@@ -62,16 +55,6 @@ struct LsEngine::Swept {
   double sphere_radius = kNever;
   std::uint32_t self = 0;  // i
   std::uint32_t untested = 0;  // see settle_bound
-  // The runner-up: the earliest event found other than the best (of equal times the first in
-  // search order), relative to now; +infinity and none while there is none.
-  double second_time = kNever;
-  EventKind second_kind = EventKind::none;
-  std::uint32_t second_partner = 0;
-  std::uint8_t image = 0, second_image = 0;  // of the best and the runner-up pair (image_code)
-  // The smallest best time with which a subtree was ruled out (+infinity if none was): its
-  // particles cannot meet i before that time but may at any time after it, so only a runner-up
-  // no later than it is i's second earliest event.
-  double ruled_out_after = kNever;
   PairQuery query;         // i at now, for the batch kernel
   CandidateBatch batch;    // candidates met and not yet tested, in search order
   void bound() {
@@ -105,7 +88,6 @@ LsEngine::LsEngine(LsModel model, double growth_scale, std::vector<Vec3> positio
   rate_max_ = *std::max_element(rate_.begin(), rate_.end());
   rate_min_ = *std::min_element(rate_.begin(), rate_.end());
   prediction_.assign(n, Prediction{});
-  changed_.assign(n, 0u);
   rebuild();
 }
 
@@ -213,9 +195,7 @@ void LsEngine::rebuild() {
   CompensatedSum kinetic;
   for (std::uint32_t i = 0; i < n; ++i) kinetic.add(kinetic_term(i));
   kinetic_ = kinetic.value();
-  // The stamps restart (renumbered, every particle searches afresh below).
-  stamp_ = 0;
-  std::fill(changed_.begin(), changed_.end(), 0u);
+  for (Prediction& p : prediction_) p.course = 0;
   for (Body& b : body_) b.t = 0;
   now_ = 0;
   queue_.reset(n);
@@ -393,31 +373,23 @@ void LsEngine::test_batch(Swept& best, std::uint32_t keep) const {
     ++tail;
   }
   b.count = split;
-  if (split > 0) {
-    // The kernel keeps the two earliest in search order (the first of equal times wins, as one
-    // at a time); the best and the runner-up so far come before this batch's candidates.
-    constexpr int kBest = -2, kSecond = -1;
-    EarliestTwo two{{best.time, best.second_time}, {kBest, kSecond}};
-    earliest_contacts(body_.data(), best.self, b, best.query, two);
-    if (two.order[1] != kSecond) {
-      best.second_time = two.time[1];
-      if (two.order[1] == kBest) {
-        best.second_kind = best.kind;
-        best.second_partner = best.partner;
-        best.second_image = best.image;
-      } else {
-        best.second_kind = EventKind::pair;
-        best.second_partner = b.id[two.order[1]];
-        best.second_image = image_code(b, two.order[1]);
-      }
-    }
-    if (two.order[0] >= 0) {
-      best.time = two.time[0];
-      best.partner = b.id[two.order[0]];
-      best.image = image_code(b, two.order[0]);
-      best.kind = EventKind::pair;
-      best.bound();
-    }
+  double times[room];
+  if (split > 0) contact_times(body_.data(), best.self, b, best.query, times);
+  // In search order, strictly earlier only: the first of equal times wins, as one at a time.
+  // Selects, not branches: which candidate improves on the best is unpredictable.
+  double earliest = best.time;
+  int first = -1;
+  for (int k = 0; k < split; ++k) {
+    const bool earlier = (times[k] < earliest) & (b.id[k] != best.self);
+    earliest = earlier ? times[k] : earliest;
+    first = earlier ? k : first;
+  }
+  if (first >= 0) {
+    best.time = earliest;
+    best.partner = b.id[first];
+    best.kind = EventKind::pair;
+    best.bound();
+    __builtin_prefetch(&prediction_[best.partner]);  // its course is recorded with the prediction
   }
   for (int k = 0; k < tail; ++k) {
     b.id[k] = tail_id[k];
@@ -443,7 +415,6 @@ void LsEngine::scan_cell(std::uint32_t i, const CellAddress& c, const Vec3& shif
   if (reach != kNever &&
       squared_distance_to_box(best.sphere_centre, tree_.cell_lower(c) + shift, tree_.cell_upper(c) + shift) >
           reach * reach) {
-    best.ruled_out_after = std::min(best.ruled_out_after, best.time);
     return;
   }
   add_cell(tree_.members(f), shift, best);
@@ -542,7 +513,6 @@ void LsEngine::scan_neighbourhood(std::uint32_t i, const CellAddress& c, bool de
       const Vec3 shift_k{image[k][0], image[k][1], image[k][2]};
       if (squared_distance_to_box(best.sphere_centre, tree_.cell_lower(cell) + shift_k,
                                   tree_.cell_upper(cell) + shift_k) > reach * reach) {
-        best.ruled_out_after = std::min(best.ruled_out_after, best.time);
         continue;
       }
     }
@@ -551,27 +521,6 @@ void LsEngine::scan_neighbourhood(std::uint32_t i, const CellAddress& c, bool de
       scan_cell(i, child, Vec3{image[k][0], image[k][1], image[k][2]}, true, best);
     }
   }
-}
-
-LsEngine::OwnEvent LsEngine::own_event(std::uint32_t i) const {
-  std::uint8_t aux = 0;
-  OwnEvent own{outgrow_event(i), EventKind::outgrow, 0};
-  const double transfer = transfer_event(i, aux);
-  if (transfer < own.time) own = {transfer, EventKind::transfer, aux};
-  const double wall = wall_events(i, body_[i].x, aux);
-  if (wall < own.time) own = {wall, EventKind::wall, aux};
-  return own;
-}
-
-double LsEngine::contact_time_through(std::uint32_t i, std::uint32_t j, std::uint8_t image) const {
-  // The operations of contact_times() (ls_candidate_batch.cpp), in its order.
-  const Vec3& edges = tree_.edges();
-  const Vec3 shift{(image % 3 - 1) * edges.x, (image / 3 % 3 - 1) * edges.y, (image / 9 - 1) * edges.z};
-  const Body& c = body_[j];
-  const Vec3 d = c.x + c.v * (now_ - c.t) + shift - body_[i].x;
-  const Vec3 v = c.v - body_[i].v;
-  const double rates = rate_[i] + c.a;
-  return pair_contact_time(d, v, rates * growth_scale(), rates);
 }
 
 void LsEngine::predict(std::uint32_t i) {
@@ -587,12 +536,22 @@ void LsEngine::predict(std::uint32_t i) {
   // Own events first: they bound the search. A particle cannot collide after it leaves its cell
   // without predicting afresh there, and the search relies on that twice: subtrees are ruled
   // out by the cells' boxes, and a candidate j is only trusted to stay in its cell until j's own
-  // transfer (when j searches afresh). Only the earliest own event can be the runner-up: the
-  // others come after it.
-  const OwnEvent own = own_event(i);
-  best.time = own.time;
-  best.kind = own.kind;
-  best.aux = own.aux;
+  // transfer (when j searches afresh).
+  std::uint8_t aux = 0;
+  best.time = outgrow_event(i);
+  best.kind = EventKind::outgrow;
+  const double transfer = transfer_event(i, aux);
+  if (transfer < best.time) {
+    best.time = transfer;
+    best.kind = EventKind::transfer;
+    best.aux = aux;
+  }
+  const double wall = wall_events(i, body_[i].x, aux);
+  if (wall < best.time) {
+    best.time = wall;
+    best.kind = EventKind::wall;
+    best.aux = aux;
+  }
   best.bound();
   // Larger particles: the 27 neighbours of i's ancestor on each coarser level.
   const CellAddress& home = tree_.address(i);
@@ -608,54 +567,11 @@ void LsEngine::predict(std::uint32_t i) {
   Prediction& p = prediction_[i];
   p.kind = best.kind;
   p.aux = best.aux;
-  p.partner = best.partner;
-  p.searched = stamp_;
-  // The runner-up is kept only where the search saw every candidate that could come before it.
-  const bool trusted = best.second_kind != EventKind::none && best.second_time <= best.ruled_out_after;
-  p.second_kind = trusted ? best.second_kind : EventKind::none;
-  p.second_partner = best.second_partner;
-  p.second_image = best.second_image;
-  queue_.update(i, now_ + best.time);
-}
-
-// Why the runner-up of i's last search is i's next event when the best turned out invalid (its
-// partner p changed course since), provided the runner-up is i's own event or a pair whose
-// partner has not changed course either. i has not changed course or cell since the search (it
-// would have searched afresh), so its own events and its contact times with every candidate
-// whose course is unchanged are what the search computed, and all of them except p's are at or
-// after the runner-up (the runner-up is only kept when no subtree was ruled out before its
-// time). Every other particle j that could meet i searched after i did: j changed course (and
-// searched with i among its candidates, i's course being the same since), or j entered i's
-// neighbourhood (and searched on its transfer). Either way j's queue key is at most its contact
-// time with i, by the same argument for j's own key (a search's best, or a runner-up taken under
-// these conditions), so no event of i before the runner-up can be missed: the queue still pops
-// every event in time order. Each search's runner-up is taken at most once: after it the
-// particle searches afresh on its next invalid event.
-bool LsEngine::take_runner_up(std::uint32_t i) {
-  Prediction& p = prediction_[i];
-  const EventKind kind = p.second_kind;
-  if (kind == EventKind::none) return false;
-  p.second_kind = EventKind::none;
-  const std::uint32_t j = p.second_partner;
-  if (kind == EventKind::pair && changed_[j] > p.searched) return false;
-  advance(i);
-  double time;
-  if (kind == EventKind::pair) {
-    // Computed afresh from the same trajectories: the search's time up to rounding, which can
-    // lose a grazing contact (then i searches afresh).
-    time = contact_time_through(i, j, p.second_image);
-    if (time == kNever) return false;
-    p.kind = EventKind::pair;
-    p.partner = j;
-  } else {
-    const OwnEvent own = own_event(i);
-    time = own.time;
-    p.kind = own.kind;
-    p.aux = own.aux;
+  if (best.kind == EventKind::pair) {
+    p.partner = best.partner;
+    p.partner_course = prediction_[best.partner].course;
   }
-  ++runner_up_events_;
-  queue_.update(i, now_ + time);
-  return true;
+  queue_.update(i, now_ + best.time);
 }
 
 // ---- processing ----------------------------------------------------------------------------
@@ -670,20 +586,16 @@ LsEvent LsEngine::peek() const {
   e.aux = p.aux;
   if (e.kind == EventKind::pair) {
     e.j = p.partner;
-    e.valid = changed_[e.j] <= p.searched;
+    e.valid = prediction_[e.j].course == p.partner_course;
   }
   return e;
 }
 
 LsEvent LsEngine::step() {
-  // The stamps may not wrap: after 2^32 - 1 events without one, a rebuild (the driver
-  // resynchronises every 100 N events, so only a bare engine of N > 4e7 gets here).
-  if (stamp_ == std::numeric_limits<std::uint32_t>::max()) [[unlikely]] resynchronise();
   const LsEvent e = peek();
   if (e.kind == EventKind::none) return e;
   now_ = std::max(now_, e.time);
   ++events_;
-  ++stamp_;
   // The partner's state and both cell addresses are read soon (the addresses first thing in
   // predict): start those misses now, and those of the root's children (the next few events:
   // prediction, state and address). A pipeline that also prefetched the next events' cell
@@ -707,13 +619,10 @@ LsEvent LsEngine::step() {
         do_pair(e.i, e.j);
       } else {
         // The partner changed course after this was predicted; the time is still a lower bound
-        // on i's next event, so the runner-up of the search (if it still holds) or a search
-        // afresh gives it.
+        // on i's next event, so predicting afresh is all that is needed.
         ++invalid_events_;
-        if (!take_runner_up(e.i)) {
-          advance(e.i);
-          predict(e.i);
-        }
+        advance(e.i);
+        predict(e.i);
       }
       break;
     case EventKind::wall: do_wall(e.i, e.aux); break;
@@ -739,7 +648,8 @@ void LsEngine::do_pair(std::uint32_t i, std::uint32_t j) {
     collide_pair(d * (1 / dist), rate_[i], rate_[j], body_[i].v, body_[j].v);
     kinetic_ += kinetic_term(i) + kinetic_term(j);
   }
-  changed_[i] = changed_[j] = stamp_;
+  ++prediction_[i].course;
+  ++prediction_[j].course;
   predict(i);
   predict(j);
 }
@@ -756,7 +666,7 @@ void LsEngine::do_wall(std::uint32_t i, std::uint8_t aux) {
   kinetic_ -= kinetic_term(i);
   collide_wall(normal, rate_[i], body_[i].v);
   kinetic_ += kinetic_term(i);
-  changed_[i] = stamp_;
+  ++prediction_[i].course;
   predict(i);
 }
 
@@ -786,7 +696,6 @@ void LsEngine::do_outgrow(std::uint32_t i) {
       size_limit_ = true;
       advance(i);
       prediction_[i].kind = EventKind::none;
-      prediction_[i].second_kind = EventKind::none;
       queue_.update(i, kNever);
       return;
     }
@@ -838,7 +747,7 @@ double LsEngine::pseudotemperature() const {
 
 std::size_t LsEngine::memory_bytes() const {
   const std::size_t n = size();
-  return n * (sizeof(Body) + sizeof(double) + 2 * sizeof(std::uint32_t) + sizeof(Prediction)) +
+  return n * (sizeof(Body) + sizeof(double) + sizeof(std::uint32_t) + sizeof(Prediction)) +
          static_cast<std::size_t>(queue_.size()) * (16 + 4) + tree_.memory_bytes() + model_.rates.capacity() * 8;
 }
 

@@ -99,11 +99,8 @@ class LsEngine {
   /// Resynchronisations so far (scheduled, and forced by a particle outgrowing the top cells).
   std::uint64_t resynchronisations() const { return resyncs_; }
   /// Pair events processed by this engine whose partner had changed course since they were
-  /// predicted (they move no particle; see step()).
+  /// predicted (they move no particle: the particle searches afresh).
   std::uint64_t invalid_events() const { return invalid_events_; }
-  /// Invalid events after which the prediction's runner-up became the particle's next event
-  /// without a search (the others searched afresh).
-  std::uint64_t runner_up_events() const { return runner_up_events_; }
   /// The queue key of internal particle @p i: the time of its predicted event, a lower bound on
   /// its next event (relative to the last resynchronisation; for tests).
   double predicted_time(std::uint32_t i) const { return queue_.time(i); }
@@ -130,19 +127,6 @@ class LsEngine {
   /// size classes best (see the .cpp), at growth scale @p s.
   double best_top_cell_stretch(const CellTree::Layout& layout, double s) const;
   void predict(std::uint32_t i);
-  /// i's earliest own event (outgrow, transfer or wall), time relative to now; i at now.
-  struct OwnEvent {
-    double time;
-    EventKind kind;
-    std::uint8_t aux;
-  };
-  OwnEvent own_event(std::uint32_t i) const;
-  /// The time until i and j touch, relative to now, j seen through periodic image @p image
-  /// (image_code), computed as the search's batch computes it; i at now.
-  double contact_time_through(std::uint32_t i, std::uint32_t j, std::uint8_t image) const;
-  /// After an invalid event of i: makes i's runner-up its prediction if it is still its next
-  /// event (see the .cpp); false when i must search afresh.
-  bool take_runner_up(std::uint32_t i);
   void advance(std::uint32_t i) {
     body_[i].x += body_[i].v * (now_ - body_[i].t);
     body_[i].t = now_;
@@ -191,30 +175,20 @@ class LsEngine {
   using Array = std::vector<T, HugePageAllocator<T>>;  // the arrays every event reads at random
   Array<Body> body_;
   std::vector<std::uint32_t> external_;  // internal index -> caller's id
-  // The one predicted event of each particle (its time is in queue_) and the runner-up of the
-  // search that found it, in 16 bytes (four to a line). The runner-up's time is not kept: it is
-  // computed afresh when it is taken (the rounding of a search then).
+  // The one predicted event of each particle (its time is in queue_) and the particle's count of
+  // course changes, together: reading an event and checking its partner touch one line each.
   struct Prediction {
-    std::uint32_t partner = 0;   // pair events: the partner
-    std::uint32_t searched = 0;  // stamp_ at the search that found the event
+    std::uint32_t course = 0;          // changes of velocity since the last resynchronisation
+    std::uint32_t partner = 0;         // pair events: the partner
+    std::uint32_t partner_course = 0;  // pair events: the partner's course when predicted
     EventKind kind = EventKind::none;
-    std::uint8_t aux = 0;                     // as LsEvent::aux
-    EventKind second_kind = EventKind::none;  // none when the search has no trustworthy runner-up
-    std::uint8_t second_image = 0;            // a pair runner-up's periodic image (image_code)
-    std::uint32_t second_partner = 0;
+    std::uint8_t aux = 0;              // as LsEvent::aux
   };
-  static_assert(sizeof(Prediction) == 16);
   Array<Prediction> prediction_;
-  // stamp_ when each particle last changed course. Within one event every change of course comes
-  // before the searches that follow it, so an event of i with partner j still holds exactly
-  // while changed_[j] <= prediction_[i].searched.
-  Array<std::uint32_t> changed_;
-  std::uint32_t stamp_ = 0;  // events since the last rebuild
   EventQueue queue_;
   CellTree tree_;
   double kinetic_ = 0;  // running sum of a_i^3 |v_i|^2
-  std::uint64_t events_ = 0, collisions_ = 0, resyncs_ = 0;
-  std::uint64_t invalid_events_ = 0, runner_up_events_ = 0;
+  std::uint64_t events_ = 0, collisions_ = 0, resyncs_ = 0, invalid_events_ = 0;
   bool size_limit_ = false;
 };
 

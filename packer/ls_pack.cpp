@@ -175,7 +175,6 @@ PackResult Driver::finish(std::string reason, double seconds) {
   r.packing_fraction = packing_fraction(r.pack);
   r.wall_seconds = base_.wall_seconds + seconds;
   r.invalid_events = engine_.invalid_events();
-  r.runner_up_events = engine_.runner_up_events();
   r.stop_reason = std::move(reason);
   r.validation = validate(r.pack);
   auto& p = r.pack.provenance.parameters;

@@ -97,9 +97,8 @@ struct PackResult {
   double packing_fraction = 0;    ///< of the final pack
   double wall_seconds = 0;        ///< run time, including the time before a resumed checkpoint
   /// Pair events of this call (since the resume, for resume()) whose partner had changed course
-  /// since they were predicted, and how many of them the prediction's runner-up served without
-  /// a search (engine statistics, for benchmarks).
-  std::uint64_t invalid_events = 0, runner_up_events = 0;
+  /// since they were predicted (an engine statistic, for benchmarks).
+  std::uint64_t invalid_events = 0;
   /// "jammed", "target fraction reached", "jammed below target fraction", "event limit",
   /// "wall-clock limit", "size limit" (a particle reached the largest admissible diameter)
   std::string stop_reason;

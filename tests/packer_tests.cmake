@@ -7,8 +7,8 @@ packforge_test(test_ls_units
 packforge_test(test_ls_oracle
   SOURCES unit/test_ls_oracle.cpp
   LIBS packforge::packer)
-packforge_test(test_ls_runner_up
-  SOURCES unit/test_ls_runner_up.cpp
+packforge_test(test_ls_queue_bound
+  SOURCES unit/test_ls_queue_bound.cpp
   LIBS packforge::packer)
 packforge_test(test_ls_pack
   SOURCES unit/test_ls_pack.cpp

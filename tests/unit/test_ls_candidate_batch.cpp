@@ -1,15 +1,12 @@
 // SPDX-License-Identifier: MIT
 /// @file The batched candidate test gives, bit for bit, the contact times of pair_contact_time()
 /// with the vector kernel and with the scalar one, for every batch size (so every padding), on
-/// random, touching, overlapping, receding, grazing and periodic-image candidates; and the two
-/// earliest of a batch in search order, with both kernels.
+/// random, touching, overlapping, receding, grazing and periodic-image candidates.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <bit>
 #include <cstdint>
 #include <limits>
-#include <utility>
 #include <vector>
 
 #include "packer/ls_candidate_batch.hpp"
@@ -108,68 +105,9 @@ void expect_reference_times(bool scalar) {
   EXPECT_GT(touching_now, 100u);
 }
 
-/// earliest_contacts() keeps the two earliest of the caller's two and the batch's candidates
-/// other than the query itself by (time, order), as a plain sort of the reference times would:
-/// batches with the query inside (touching itself "now"), with repeated candidates (equal times
-/// in several lanes) and with carried times that tie with or beat the batch's.
-void expect_earliest_two(bool scalar) {
-  force_scalar_contact_kernel(scalar);
-  const double never = std::numeric_limits<double>::infinity();
-  std::size_t second_from_batch = 0, ties = 0;
-  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
-    const int n = 40;
-    const Scene s = make_scene(seed, n);
-    const auto self = static_cast<std::uint32_t>(n);
-    Random random(seed + 2000);
-    for (int count = 1; count <= CandidateBatch::capacity; ++count) {
-      CandidateBatch batch;
-      for (int k = 0; k < count; ++k) {
-        // Every fifth the query itself; a few repeated ids (the same time again, later in order).
-        batch.id[k] = k % 5 == 4 ? self : static_cast<std::uint32_t>((seed * 3 + k * (k % 3 == 0 ? 0 : 11)) % n);
-        batch.shift_x[k] = batch.shift_y[k] = batch.shift_z[k] = 0;
-      }
-      batch.count = count;
-      // The reference: every (time, order), the caller's first.
-      std::vector<std::pair<double, int>> all;
-      double carried[2] = {never, never};
-      const int mode = static_cast<int>(random.next() % 3);
-      std::vector<double> reference(count);
-      for (int k = 0; k < count; ++k) reference[k] = reference_time(s, batch.id[k], Vec3{});
-      if (mode == 1) carried[0] = carried[1] = reference[count / 2];           // ties with a candidate
-      if (mode == 2) {  // earlier than many candidates (the caller's pair is in order)
-        carried[1] = random.uniform();
-        carried[0] = 0.5 * carried[1];
-      }
-      all.push_back({carried[0], -2});
-      all.push_back({carried[1], -1});
-      for (int k = 0; k < count; ++k) {
-        if (batch.id[k] != self) all.push_back({reference[k], k});
-      }
-      std::sort(all.begin(), all.end());
-      EarliestTwo two{{carried[0], carried[1]}, {-2, -1}};
-      earliest_contacts(s.bodies.data(), self, batch, s.query, two);
-      for (int place = 0; place < 2; ++place) {
-        ASSERT_EQ(std::bit_cast<std::uint64_t>(two.time[place]), std::bit_cast<std::uint64_t>(all[place].first))
-            << "seed " << seed << ", batch of " << count << ", place " << place << " (" << contact_kernel() << ")";
-        ASSERT_EQ(two.order[place], all[place].second)
-            << "seed " << seed << ", batch of " << count << ", place " << place << " (" << contact_kernel() << ")";
-      }
-      second_from_batch += two.order[1] >= 0;
-      ties += all[0].first == all[1].first;
-    }
-  }
-  force_scalar_contact_kernel(false);
-  EXPECT_GT(second_from_batch, 1000u);
-  EXPECT_GT(ties, 100u);
-}
-
 TEST(LsCandidateBatch, FastestKernelGivesTheBitsOfPairContactTime) { expect_reference_times(false); }
 
 TEST(LsCandidateBatch, ScalarKernelGivesTheBitsOfPairContactTime) { expect_reference_times(true); }
-
-TEST(LsCandidateBatch, FastestKernelKeepsTheTwoEarliest) { expect_earliest_two(false); }
-
-TEST(LsCandidateBatch, ScalarKernelKeepsTheTwoEarliest) { expect_earliest_two(true); }
 
 }  // namespace
 }  // namespace packforge

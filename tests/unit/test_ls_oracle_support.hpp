@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: MIT
 /// @file The brute-force oracle run shared by the fast and the long oracle tests: steps the
-/// engine and checks every binary or wall collision against an O(N^2) search (runner-ups taken
-/// after invalid events among them).
+/// engine and checks every binary or wall collision against an O(N^2) search.
 #pragma once
 
 #include <gtest/gtest.h>
@@ -37,7 +36,6 @@ inline void run_oracle(const OracleCase& c, std::size_t n, double initial_temper
   LsEngine engine(model, start.growth_scale, start.positions, start.velocities);
   // Warm up unchecked until the pack is dense enough for collisions to dominate.
   while (engine.collisions() < 3 * n && !engine.size_limit_reached()) engine.step();
-  const std::uint64_t runner_ups_before = engine.runner_up_events();
   std::size_t checked = 0;
   for (std::size_t k = 0; k < c.events && !engine.size_limit_reached(); ++k) {
     const LsEvent next = engine.peek();
@@ -68,8 +66,6 @@ inline void run_oracle(const OracleCase& c, std::size_t n, double initial_temper
     if (k % 2500 == 2499) engine.resynchronise();  // the rebuilt tree must agree too
   }
   EXPECT_GT(checked, c.events / 20);
-  // The checked events include those that follow a runner-up taken after an invalid event.
-  EXPECT_GT(engine.runner_up_events(), runner_ups_before);
 }
 
 }  // namespace packforge::test
