@@ -173,7 +173,7 @@ TetMesh run(const Pack& pack, const GapDecision& decision, const MeshOptions& op
     }
   }
 
-  // Thin gaps: a size callback (O(1) per query through a hash grid; thousands of gmsh Ball fields
+  // Thin gaps: a size callback (O(1) per query through a grid of the gap sites; thousands of gmsh Ball fields
   // under a Min field made every size query linear in the number of gaps).
   const GapSizing sizing(pack, decision, h);
   std::function<double(int, int, double, double, double)> gap_size;
