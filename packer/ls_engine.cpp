@@ -275,6 +275,12 @@ double LsEngine::outgrow_event(std::uint32_t i) const {
   return std::max(fit / (2 * rate_[i]) - growth_scale(), 0.0);
 }
 
+double LsEngine::cell_stay_time(std::uint32_t j) const {
+  std::uint8_t aux = 0;
+  // transfer_event measures from j's state at its last update, outgrow_event from now.
+  return std::min(body_[j].t + transfer_event(j, aux), now_ + outgrow_event(j));
+}
+
 // The subtree bounds are those of the search before its candidates were batched by cell: one
 // candidate (other than i) at a time into batches of kOneAtATimeBatch, each tested when full,
 // and a partly filled batch of at least CandidateBatch::lanes tested before a subtree's bound.

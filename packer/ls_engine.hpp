@@ -104,6 +104,18 @@ class LsEngine {
   /// The queue key of internal particle @p i: the time of its predicted event, a lower bound on
   /// its next event (relative to the last resynchronisation; for tests).
   double predicted_time(std::uint32_t i) const { return queue_.time(i); }
+  /// Predicts internal particle @p i's next event afresh from i's side alone (i is advanced to
+  /// now; no trajectory changes) and returns its queue key: for tests of the cell search, whose
+  /// misses the other particle's own prediction would otherwise hide.
+  double repredict(std::uint32_t i) {
+    advance(i);
+    predict(i);
+    return queue_.time(i);
+  }
+  /// The time (relative to the last resynchronisation) until which another particle's search
+  /// trusts @p j to stay in its cell: j's next transfer or outgrowing of its cell, from j's
+  /// current trajectory (for tests).
+  double cell_stay_time(std::uint32_t j) const;
   /// The current cell tree (for tests and statistics).
   const CellTree& tree() const { return tree_; }
   /// Bytes held by the engine (particle arrays, queue, tree).

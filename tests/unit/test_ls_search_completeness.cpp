@@ -1,0 +1,91 @@
+// SPDX-License-Identifier: MIT
+/// @file The cell search from one particle's side alone. Every pair is searched from both sides,
+/// so a candidate that one search rules out too soon (a subtree pruned by too small a bound) is
+/// usually still found by the other particle's own prediction, and the queue invariant and the
+/// next-collision oracle do not see the miss. Here a particle predicts afresh and must find, by
+/// itself, every contact that happens before its event with a particle that stays in its cell
+/// until then: that is what the search promises (seed section III; packer/ls_engine.cpp).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "test_ls_scenes.hpp"
+#include "packer/ls_engine.hpp"
+#include "packer/ls_initial_state.hpp"
+
+namespace packforge {
+namespace {
+
+using test::Box;
+
+struct SearchCase {
+  Box box;
+  double ratio;  ///< coarse over fine diameter; 1: monodisperse
+  std::size_t coarse, fine;
+  double fraction;
+  bool spread = false;  ///< diameters geometric from 1 to ratio instead (coarse + fine of them)
+};
+
+std::string search_case_name(const testing::TestParamInfo<SearchCase>& p) {
+  return test::box_name(p.param.box) + (p.param.spread ? "Spread" : "Ratio") +
+         std::to_string(static_cast<int>(p.param.ratio));
+}
+
+class LsSearchCompleteness : public testing::TestWithParam<SearchCase> {};
+
+TEST_P(LsSearchCompleteness, EachSearchFindsEveryContactBeforeItsEvent) {
+  const SearchCase c = GetParam();
+  std::vector<double> d =
+      c.ratio == 1 ? test::monodisperse(c.coarse + c.fine) : test::bidisperse(c.coarse, c.fine, c.ratio);
+  if (c.spread) {
+    // Every size between 1 and the ratio, so that every level holds particles just below its fit
+    // (the subtree bound's margin, half the fit, is then needed in full).
+    for (std::size_t k = 0; k < d.size(); ++k) d[k] = std::pow(c.ratio, static_cast<double>(k) / (d.size() - 1));
+  }
+  PackOptions o = test::make_options(c.box, d, c.fraction);
+  o.initial_temperature = c.ratio == 1 ? 100.0 : 0.01;
+  const LsModel model = make_model(o);
+  const PackCheckpoint start = make_initial_state(o, model);
+  LsEngine engine(model, start.growth_scale, start.positions, start.velocities);
+  const std::uint32_t n = engine.size();
+  while (engine.collisions() < 3 * n && !engine.size_limit_reached()) engine.step();
+  std::size_t searches = 0, contacts_found = 0;
+  for (std::size_t k = 0; k < 60 && !engine.size_limit_reached(); ++k) {
+    for (int s = 0; s < 7; ++s) engine.step();
+    const double tolerance = 1e-9 * engine.growth_scale();
+    for (std::uint32_t i = 0; i < n; ++i) {
+      const double key = engine.repredict(i);
+      ++searches;
+      const double horizon = (key - engine.now()) * (1 + 1e-6) + tolerance;
+      for (std::uint32_t j = 0; j < n; ++j) {
+        if (j == i) continue;
+        const double contact = engine.now() + engine.brute_force_pair_time(i, j, horizon);
+        if (contact > key + tolerance) continue;
+        // A contact at or before i's event with a particle that stays in its cell until then:
+        // the search must have seen it, so i's event is no later.
+        if (contact < engine.cell_stay_time(j) - tolerance) {
+          ASSERT_LE(key, contact + tolerance)
+              << "pass " << k << ": particle " << i << " (level " << engine.tree().address(i).level << ") missed "
+              << j << " (level " << engine.tree().address(j).level << ") at " << contact << ", predicted " << key;
+          ++contacts_found;
+        }
+      }
+    }
+  }
+  // The check is not empty: many searches ended on a contact they had to find.
+  EXPECT_GT(contacts_found, searches / 20) << searches << " searches";
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Fast, LsSearchCompleteness,
+    testing::Values(SearchCase{Box::periodic, 1, 150, 0, 0.45}, SearchCase{Box::periodic, 10, 20, 180, 0.3},
+                    SearchCase{Box::rigid, 10, 20, 180, 0.3}, SearchCase{Box::cylinder_periodic, 10, 20, 180, 0.3},
+                    SearchCase{Box::cylinder_rigid, 10, 20, 180, 0.3}, SearchCase{Box::periodic, 20, 8, 292, 0.3},
+                    SearchCase{Box::periodic, 10, 0, 300, 0.35, true}, SearchCase{Box::rigid, 10, 0, 300, 0.35, true},
+                    SearchCase{Box::cylinder_rigid, 10, 0, 300, 0.35, true}),
+    search_case_name);
+
+}  // namespace
+}  // namespace packforge
