@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "mesh/grid_neighbourhood.hpp"
 #include "packer/pair_search.hpp"
 
 namespace packforge::mesh {
@@ -92,27 +93,15 @@ double GapSizing::size_at(const Vec3& x) const {
   double size = h_;
   if (sites_.empty()) return size;
   const Vec3 p = domain_.wrap(x);
-  // The distinct neighbouring cells per axis: wrapped on a periodic axis (sites across a
-  // periodic face sit at the other end of the grid), cut at the ends of the others.
-  std::array<std::array<int, 3>, 3> around{};
-  std::array<int, 3> count{};
-  for (int a = 0; a < 3; ++a) {
-    const int c = cell_along(p, a);
-    for (int d = -1; d <= 1; ++d) {
-      int n = c + d;
-      if (periodic_[a]) {
-        n = (n % cells_[a] + cells_[a]) % cells_[a];
-      } else if (n < 0 || n >= cells_[a]) {
-        continue;
-      }
-      if (std::find(around[a].begin(), around[a].begin() + count[a], n) == around[a].begin() + count[a])
-        around[a][count[a]++] = n;
-    }
-  }
-  for (int i = 0; i < count[0]; ++i)
-    for (int j = 0; j < count[1]; ++j)
-      for (int k = 0; k < count[2]; ++k) {
-        const std::size_t cell = (static_cast<std::size_t>(around[2][k]) * cells_[1] + around[1][j]) * cells_[0] + around[0][i];
+  // The neighbouring cells: wrapped on a periodic axis (sites across a periodic face sit at the
+  // other end of the grid), cut at the ends of the others.
+  const GridNeighbourhood g =
+      grid_neighbourhood({cell_along(p, 0), cell_along(p, 1), cell_along(p, 2)}, cells_, periodic_);
+  for (int i = 0; i < g.count[0]; ++i)
+    for (int j = 0; j < g.count[1]; ++j)
+      for (int k = 0; k < g.count[2]; ++k) {
+        const std::size_t cell =
+            (static_cast<std::size_t>(g.index[2][k]) * cells_[1] + g.index[1][j]) * cells_[0] + g.index[0][i];
         for (std::uint32_t q = cell_start_[cell]; q < cell_start_[cell + 1]; ++q) {
           const Site& s = sites_[q];
           const double rho2 = norm2(domain_.minimum_image(p - s.centre));

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "mesh/grid_neighbourhood.hpp"
+
 namespace packforge::mesh {
 
 InterfaceGrading::InterfaceGrading(const Pack& pack, const GapDecision& decision, double element_size,
@@ -56,28 +58,14 @@ double InterfaceGrading::size_at(const Vec3& x) const {
   if (spheres_.empty()) return size;
   const Vec3 p = domain_.wrap(x);
   const Vec3 lo = domain_.lower();
-  const auto periodic = domain_.periodic_axes();
-  // The distinct neighbouring cells per axis (wrapped on periodic axes; fewer than three cells
-  // would repeat one).
-  std::array<std::array<int, 3>, 3> around{};
-  std::array<int, 3> count{};
-  for (int a = 0; a < 3; ++a) {
-    const int c = std::clamp(static_cast<int>(std::floor((p[a] - lo[a]) / cell_size_[a])), 0, cells_[a] - 1);
-    for (int d = -1; d <= 1; ++d) {
-      int n = c + d;
-      if (periodic[a]) {
-        n = (n % cells_[a] + cells_[a]) % cells_[a];
-      } else if (n < 0 || n >= cells_[a]) {
-        continue;
-      }
-      if (std::find(around[a].begin(), around[a].begin() + count[a], n) == around[a].begin() + count[a])
-        around[a][count[a]++] = n;
-    }
-  }
-  for (int i = 0; i < count[0]; ++i)
-    for (int j = 0; j < count[1]; ++j)
-      for (int k = 0; k < count[2]; ++k) {
-        const std::size_t cell = cell_index({around[0][i], around[1][j], around[2][k]});
+  std::array<int, 3> home{};
+  for (int a = 0; a < 3; ++a)
+    home[a] = std::clamp(static_cast<int>(std::floor((p[a] - lo[a]) / cell_size_[a])), 0, cells_[a] - 1);
+  const GridNeighbourhood g = grid_neighbourhood(home, cells_, domain_.periodic_axes());
+  for (int i = 0; i < g.count[0]; ++i)
+    for (int j = 0; j < g.count[1]; ++j)
+      for (int k = 0; k < g.count[2]; ++k) {
+        const std::size_t cell = cell_index({g.index[0][i], g.index[1][j], g.index[2][k]});
         for (std::uint32_t q = cell_start_[cell]; q < cell_start_[cell + 1]; ++q) {
           const Sphere& s = spheres_[order_[q]];
           const double distance = std::abs(norm(domain_.minimum_image(p - s.centre)) - s.radius);
