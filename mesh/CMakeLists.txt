@@ -14,6 +14,7 @@ target_sources(packforge_mesh PRIVATE
   mesh_quality.cpp
   periodic_pairs.cpp
   gap_sizing.cpp
+  site_grid.cpp
   interface_grading.cpp
   sphere_surface_flips.cpp
   tet_flips.cpp

@@ -3,12 +3,12 @@
 /// particle and a periodic face, edge or corner it nearly touches (or crosses shallowly).
 #pragma once
 
-#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
 
 #include "mesh/gap_policy.hpp"
+#include "mesh/site_grid.hpp"
 #include "packer/pack.hpp"
 
 namespace packforge::mesh {
@@ -48,20 +48,10 @@ class GapSizing {
     double gap, r_red;
     double floor;  // the smallest size here, world units
   };
-  /// The grid cell of @p x along axis @p a (clamped to the grid).
-  int cell_along(const Vec3& x, int a) const;
-
   const Domain& domain_;
   double h_, floor_, cell_;
-  std::array<bool, 3> periodic_{};
-  Vec3 lower_;
-  // The domain's box in cells of width cell_width_ >= cell_ that divide its edges exactly, so
-  // that on a periodic axis the last cell's neighbour is the first (a partial last cell would
-  // put a site just across the face two cells away).
-  std::array<int, 3> cells_{1, 1, 1};
-  std::array<double, 3> cell_width_{1, 1, 1};
-  std::vector<Site> sites_;          // ordered by cell
-  std::vector<std::uint32_t> cell_start_;  // sites of grid cell k: sites_[cell_start_[k] .. cell_start_[k + 1])
+  SiteGrid grid_;
+  std::vector<Site> sites_;  // in grid_.order()
 };
 
 }  // namespace packforge::mesh

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "mesh/gap_policy.hpp"
+#include "mesh/site_grid.hpp"
 #include "packer/pack.hpp"
 
 namespace packforge::mesh {
@@ -38,15 +39,11 @@ class InterfaceGrading {
     Vec3 centre;
     double radius, surface_size;
   };
-  std::size_t cell_index(const std::array<int, 3>& c) const;
 
   const Domain& domain_;
   double h_, grading_;
-  std::array<int, 3> cells_{1, 1, 1};
-  std::array<double, 3> cell_size_{1, 1, 1};
-  std::vector<Sphere> spheres_;
-  std::vector<std::uint32_t> cell_start_;   // CSR: spheres of cell k are order_[cell_start_[k] .. cell_start_[k+1])
-  std::vector<std::uint32_t> order_;
+  SiteGrid grid_;
+  std::vector<Sphere> spheres_;  // in grid_.order()
 };
 
 }  // namespace packforge::mesh
