@@ -26,6 +26,12 @@ VolumeMesher parse_volume_mesher(std::string_view name) {
   throw ScenarioError("mesh volume_mesher must be \"delaunay\" or \"hxt\", not \"" + std::string(name) + "\"");
 }
 
+const char* backend_name(MeshBackend backend) { return backend == MeshBackend::cgal ? "cgal" : "gmsh"; }
+
+const char* gap_policy_name(GapPolicy policy) { return policy == GapPolicy::merge ? "merge" : "shrink"; }
+
+const char* volume_mesher_name(VolumeMesher mesher) { return mesher == VolumeMesher::hxt ? "hxt" : "delaunay"; }
+
 void check_options(const MeshOptions& options) {
   auto positive = [](double v) { return std::isfinite(v) && v > 0; };
   if (!positive(options.element_size)) {

@@ -74,6 +74,14 @@ GapPolicy parse_gap_policy(std::string_view name);
 /// "delaunay" or "hxt". @throws ScenarioError naming the value otherwise
 VolumeMesher parse_volume_mesher(std::string_view name);
 
+// The names the parsers above read, for reports: name(parse(x)) == x.
+/// The scene's name of @p backend ("gmsh" or "cgal").
+const char* backend_name(MeshBackend backend);
+/// The scene's name of @p policy ("shrink" or "merge").
+const char* gap_policy_name(GapPolicy policy);
+/// The scene's name of @p mesher ("delaunay" or "hxt").
+const char* volume_mesher_name(VolumeMesher mesher);
+
 /// Checks option values. @throws ScenarioError naming the option and its value
 void check_options(const MeshOptions& options);
 

@@ -21,12 +21,9 @@ MeshFormat parse_mesh_format(std::string_view name) {
 
 namespace {
 
-const char* backend_name(mesh::MeshBackend b) { return b == mesh::MeshBackend::cgal ? "cgal" : "gmsh"; }
-const char* volume_mesher_name(mesh::VolumeMesher m) { return m == mesh::VolumeMesher::hxt ? "hxt" : "delaunay"; }
-
 // The settings the mesh was made with, as the scene's [mesh] keys name them (docs/scene-format.md).
 void put_settings(fmt::memory_buffer& out, const mesh::MeshOptions& o) {
-  put(out, "backend = {}\nelement_size = {}\n", backend_name(o.backend), o.element_size);
+  put(out, "backend = {}\nelement_size = {}\n", mesh::backend_name(o.backend), o.element_size);
   if (o.min_gap) {
     put(out, "min_gap_requested = {}\n", *o.min_gap);
   } else {
@@ -35,7 +32,7 @@ void put_settings(fmt::memory_buffer& out, const mesh::MeshOptions& o) {
   put(out, "cutoff_diameter = {}\nelements_per_circle = {}\ninterface_grading = {}\nconserve_particle_volume = {}\n"
       "volume_mesher = {}\noptimize = {}\n",
       o.cutoff_diameter, o.elements_per_circle, o.interface_grading, o.conserve_particle_volume,
-      volume_mesher_name(o.volume_mesher), o.optimize);
+      mesh::volume_mesher_name(o.volume_mesher), o.optimize);
 }
 
 }  // namespace
@@ -51,7 +48,7 @@ void write_mesh_report(const std::filesystem::path& path, const mesh::MeshResult
       r.gaps.cut_off, r.gaps.dropped);
   put(out, "largest_relative_fraction_change = {}\n", r.gaps.largest_relative_change);
   // The merge policy: pairs joined by necks, the bodies they make, refused pairs (shrunk).
-  put(out, "gap_policy = {}\n", r.gaps.policy == mesh::GapPolicy::merge ? "merge" : "shrink");
+  put(out, "gap_policy = {}\n", mesh::gap_policy_name(r.gaps.policy));
   if (r.gaps.policy == mesh::GapPolicy::merge) {
     put(out, "merge_gap = {}\nmerged_pairs = {}\nmerged_bodies = {}\nlargest_body = {}\npairs_shrunk_instead = {}\n"
         "neck_fraction = {}\n",

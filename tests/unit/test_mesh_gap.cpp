@@ -9,12 +9,26 @@
 
 #include "mesh/gap_policy.hpp"
 #include "mesh/gap_sizing.hpp"
+#include "mesh/mesh_options.hpp"
 #include "mesh/mesh_quality.hpp"
 #include "packer/errors.hpp"
 #include "test_mesh_packs.hpp"
 
 namespace packforge::mesh {
 namespace {
+
+// The report names each setting as the scene does, so a report's line pasted into a scene
+// selects the same setting: every name parses back to its value, and the names are distinct.
+TEST(MeshOptionNames, ParseBackToTheirValues) {
+  for (MeshBackend b : {MeshBackend::gmsh, MeshBackend::cgal}) EXPECT_EQ(parse_backend(backend_name(b)), b);
+  for (GapPolicy p : {GapPolicy::shrink, GapPolicy::merge}) EXPECT_EQ(parse_gap_policy(gap_policy_name(p)), p);
+  for (VolumeMesher m : {VolumeMesher::delaunay, VolumeMesher::hxt}) {
+    EXPECT_EQ(parse_volume_mesher(volume_mesher_name(m)), m);
+  }
+  EXPECT_STRNE(backend_name(MeshBackend::gmsh), backend_name(MeshBackend::cgal));
+  EXPECT_THROW(parse_backend("netgen"), ScenarioError);
+  EXPECT_THROW(parse_gap_policy("grow"), ScenarioError);
+}
 
 // O(N^2) oracle: the smallest surface gap under the minimum image among meshed particles.
 double smallest_gap(const Pack& pack, const std::vector<Vec3>& centres, const std::vector<double>& radii) {
