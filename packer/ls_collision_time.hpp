@@ -113,4 +113,42 @@ inline double cylinder_contact_time(const Vec3& p, const Vec3& w, double room, d
   return tau;
 }
 
+/// Time until a growing sphere that moves inside a fixed sphere (its bounding sphere, of the
+/// neighbour lists: Donev, Torquato and Stillinger, J. Comput. Phys. 202 (2005) 737, section 3)
+/// first reaches that sphere's surface from inside: the first tau with
+/// |p + w tau| + r + a tau = R, the first downward zero crossing of
+/// g(tau) = (R - r - a tau)^2 - |p + w tau|^2 = qa tau^2 + 2 qb tau + qc, which stays positive
+/// while the particle is inside (R - r - a tau > 0 there, so the squared equation has no earlier
+/// crossing).
+///
+/// Without cancellation: qc = (room - |p|)(room + |p|), and the discriminant
+/// qb^2 - qa qc = |a p + room w|^2 - |p x w|^2 (the terms a^2 room^2 cancel exactly on paper, and
+/// in floating point they would leave nothing of a slow particle's |w|^2 room^2). The roots are
+/// then taken as in first_downward_root().
+/// @param p the particle's centre minus the bounding sphere's centre, world units
+/// @param w the particle's velocity, world units per unit time
+/// @param room R - r, the bounding radius less the particle's radius now, world units
+/// @param rate the particle's growth rate a, world units per unit time (> 0)
+/// @return tau >= 0, never later than room / rate (when the particle alone fills the sphere),
+///   and 0 when the particle is not inside (room <= 0, or |p| >= room by rounding)
+inline double sphere_escape_time(const Vec3& p, const Vec3& w, double room, double rate) {
+  const double distance = norm(p);
+  if (room <= distance) return 0.0;
+  const double fill = room / rate;  // growth alone fills the sphere then
+  const double qa = rate * rate - norm2(w);
+  const double qb = -dot(p, w) - room * rate;
+  const double qc = (room - distance) * (room + distance);
+  const Vec3 spread = p * rate + w * room;
+  const Vec3 turn{p.y * w.z - p.z * w.y, p.z * w.x - p.x * w.z, p.x * w.y - p.y * w.x};  // p x w
+  const double disc = norm2(spread) - norm2(turn);
+  if (disc < 0) return fill;  // only by rounding: g has a root before room / rate
+  double tau = fill;
+  if (qb < 0) {
+    tau = qc / (std::sqrt(disc) - qb);
+  } else if (qa < 0) {
+    tau = (qb + std::sqrt(disc)) / (-qa);
+  }
+  return std::min(tau, fill);
+}
+
 }  // namespace packforge

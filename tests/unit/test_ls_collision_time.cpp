@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 /// @file The cancellation-free contact times of growing spheres agree with brute-force bisection
 /// on random and adversarial cases: grazing, touching to 1e-12, size ratio 1000, large times,
-/// and the cylinder wall.
+/// the cylinder wall, and the escape of a growing sphere from its bounding sphere.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -201,6 +201,45 @@ TEST(LsCollisionTime, CylinderWallMatchesBisection) {
     }
     EXPECT_NEAR(predicted, hi, 1e-9 * (hi + room / (rate + norm(w))));
   }
+}
+
+/// First t in [0, room/rate] with |p + w t| + a t = room, by bisection: the gap
+/// room - a t - |p + w t| is concave (affine minus a norm), positive at 0 and <= 0 at room/rate,
+/// so its zero there is unique.
+double escape_by_bisection(const Vec3& p, const Vec3& w, double room, double rate) {
+  const auto gap = [&](double t) { return (room - rate * t) - norm(p + w * t); };
+  double lo = 0, hi = room / rate;
+  for (int it = 0; it < 300; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (gap(mid) > 0 ? lo : hi) = mid;
+  }
+  return hi;
+}
+
+TEST(LsCollisionTime, SphereEscapeMatchesBisection) {
+  Random random(23);
+  for (int k = 0; k < 20000; ++k) {
+    const double room = std::pow(10.0, random.uniform(-6, 0));
+    // Adversarial starts among the random ones: at the centre, on the surface to 1e-12, and
+    // speeds from 1e-9 to 1e4 times the growth rate (rattling, free flight, growth alone).
+    double offset = random.uniform(0, 1);
+    if (k % 10 == 0) offset = 1 - 1e-12;
+    if (k % 10 == 1) offset = 0;
+    const Vec3 p = random_unit(random) * (room * offset);
+    const double rate = std::pow(10.0, random.uniform(-4, 1));
+    Vec3 w = random_unit(random) * (rate * std::pow(10.0, random.uniform(-9, 4)));
+    if (k % 10 == 2) w = p * (-random.uniform(0.1, 100) * rate / std::max(norm(p), 1e-300));  // towards the centre
+    const double predicted = sphere_escape_time(p, w, room, rate);
+    const double truth = escape_by_bisection(p, w, room, rate);
+    ASSERT_NEAR(predicted, truth, 1e-9 * (truth + room / (rate + norm(w)))) << "case " << k;
+    ASSERT_LE(predicted, room / rate);
+  }
+  // At rest the sphere escapes when its growth alone fills the room.
+  EXPECT_DOUBLE_EQ(sphere_escape_time({0, 0, 0}, {0, 0, 0}, 0.3, 0.1), 3.0);
+  EXPECT_NEAR(sphere_escape_time({0.1, 0, 0}, {1, 0, 0}, 0.5, 1.0), 0.2, 1e-15);
+  // Not inside (already at or past the surface): escape now.
+  EXPECT_EQ(sphere_escape_time({0.5, 0, 0}, {1, 0, 0}, 0.5, 1.0), 0.0);
+  EXPECT_EQ(sphere_escape_time({0, 0, 0}, {1, 0, 0}, -1e-17, 1.0), 0.0);
 }
 
 }  // namespace
