@@ -26,6 +26,7 @@
 /// of arithmetic in the hash). It is how a speed change is checked to leave the packs unchanged.
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -63,6 +64,8 @@ PackOptions base_options(const std::vector<double>& diameters, const Domain& dom
   o.population.diameters = diameters;
   o.population.species_index.assign(diameters.size(), 0);
   o.seed = 1;
+  // The neighbour lists' margin mu, for tuning without a rebuild (0: the cell search).
+  if (const char* mu = std::getenv("PACKFORGE_NL_MARGIN")) o.neighbour_list_margin = std::atof(mu);
   return o;
 }
 
@@ -100,12 +103,21 @@ std::uint64_t fnv1a(const void* bytes, std::size_t size, std::uint64_t hash) {
   return hash;
 }
 
-/// One line on stderr (the CSV rows stay on stdout): the invalid pair events (a partner changed
-/// course since the prediction; each costs a search) of @p events, those of this call.
-void print_event_counters(const PackResult& r, std::uint64_t events) {
-  std::fprintf(stderr, "invalid events %llu (%.2f %% of %llu)\n", static_cast<unsigned long long>(r.invalid_events),
-               100 * static_cast<double>(r.invalid_events) / static_cast<double>(events),
-               static_cast<unsigned long long>(events));
+/// One line on stderr (the CSV rows stay on stdout): of @p events (those of this call), the
+/// @p collisions, the invalid pair events (a partner changed course since the prediction; each
+/// costs a search), the escapes from bounding spheres and overflowed neighbour lists, and the
+/// predictions per event and candidates per prediction.
+void print_event_counters(const PackResult& r, std::uint64_t events, std::uint64_t collisions) {
+  const auto share = [&](std::uint64_t k) { return 100 * static_cast<double>(k) / static_cast<double>(events); };
+  std::fprintf(stderr,
+               "invalid events %llu (%.2f %% of %llu); collisions %llu; escapes %llu (%.2f %%); list overflows %llu; "
+               "predictions/event %.3f; candidates/prediction %.2f\n",
+               static_cast<unsigned long long>(r.invalid_events), share(r.invalid_events),
+               static_cast<unsigned long long>(events), static_cast<unsigned long long>(collisions),
+               static_cast<unsigned long long>(r.escapes), share(r.escapes),
+               static_cast<unsigned long long>(r.list_overflows),
+               static_cast<double>(r.predictions) / static_cast<double>(events),
+               static_cast<double>(r.candidates) / std::max<double>(1, static_cast<double>(r.predictions)));
 }
 
 /// The fingerprint case (see the file comment). Returns the exit status.
@@ -182,7 +194,7 @@ int replay(std::size_t n, double t0, std::uint64_t before, std::uint64_t timed, 
               static_cast<unsigned long long>(start.events), r.packing_fraction,
               static_cast<unsigned long long>(events), cpu, 1e6 * cpu / static_cast<double>(events),
               static_cast<double>(events) / cpu, peak_kilobytes());
-  print_event_counters(r, events);
+  print_event_counters(r, events, r.collisions - start.collisions);
   return 0;
 }
 
@@ -264,6 +276,6 @@ int main(int argc, char** argv) {
               static_cast<unsigned long long>(r.events), static_cast<unsigned long long>(r.collisions),
               static_cast<unsigned long long>(r.passes), cpu, wall, static_cast<double>(r.events) / cpu,
               bytes_per_particle, r.stop_reason.c_str(), r.validation.max_relative_overlap);
-  print_event_counters(r, r.events);
+  print_event_counters(r, r.events, r.collisions);
   return r.validation.valid() ? 0 : 1;
 }

@@ -25,8 +25,10 @@ target_sources(packforge_packer PRIVATE
   ls_checkpoint.cpp
   ls_collision_rule.cpp
   ls_engine.cpp
+  ls_engine_neighbour_lists.cpp
   ls_initial_state.cpp
   ls_pack.cpp
+  neighbour_lists.cpp
 )
 # For this machine's CPU and with link-time optimisation (PACKFORGE_NATIVE, PACKFORGE_PACKER_LTO),
 # and never with fused multiply-adds: the vector kernels of the candidate test must round as the

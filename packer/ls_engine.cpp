@@ -88,6 +88,13 @@ LsEngine::LsEngine(LsModel model, double growth_scale, std::vector<Vec3> positio
   rate_max_ = *std::max_element(rate_.begin(), rate_.end());
   rate_min_ = *std::min_element(rate_.begin(), rate_.end());
   prediction_.assign(n, Prediction{});
+  for (int sz = -1; sz <= 1; ++sz) {
+    for (int sy = -1; sy <= 1; ++sy) {
+      for (int sx = -1; sx <= 1; ++sx) {
+        image_shift_[NeighbourLists::image_code(sx, sy, sz)] = Vec3{sx * edges_.x, sy * edges_.y, sz * edges_.z};
+      }
+    }
+  }
   rebuild();
 }
 
@@ -151,6 +158,42 @@ void LsEngine::rebuild() {
   layout.max_cells = (one_size ? kCellsPerParticleOneSize : kCellsPerParticle) * static_cast<std::size_t>(n) + 64;
   layout.particles = n;
   layout.top_cell_size = top * best_top_cell_stretch(layout, s);
+  // Neighbour lists for one size and narrow distributions (largest < 2 x smallest) whose
+  // particles all live on one level (the tree has one level, or the dilute start of such a pack
+  // subdivided its wide cells, and all live on the finer level). Wider distributions keep the
+  // cell search exactly, also early on when all their particles would fit one level. The cells then index the
+  // bounding spheres' centres, and must be at least 2 R_max wide for the 27 around a centre to
+  // hold every sphere that can overlap it: one level of cells wider by the margins (1 + 2 mu).
+  // A box too small for such cells keeps the cell search (the tests' smallest boxes, late).
+  const double mu = model_.neighbour_list_margin;
+  lists_on_ = false;
+  const auto one_level_for_all = [&] {
+    const std::vector<CellTree::Level> levels = CellTree::plan_levels(layout);
+    const auto level_for = [&](double diameter) {
+      std::size_t l = 0;
+      while (l + 1 < levels.size() && levels[l + 1].fit >= diameter) ++l;
+      return l;
+    };
+    return level_for(2 * rate_min_ * s) == level_for(2 * rate_max_ * s);
+  };
+  // Only once the spheres size the cells, not the particle spacing (phi 0.286 for mu = 0.1): in
+  // the dilute start a sphere of half a spacing-wide cell is left after a short flight, and an
+  // escape (the lists of its old and new neighbours, the 27 cells) costs more than the transfer
+  // it replaces. Measured at N = 1e4 (bench/README.md, packer session 9): lists from the start
+  // 5.75 s, from phi 0.3 3.87 s, from 0.4 3.94 s.
+  const double spheres = 2 * rate_max_ * std::max(std::min(s * kTopCellMargin, model_.final_scale_bound), s * (1 + 1e-12)) *
+                         (1 + 2 * mu);  // 2 R_max until the tree must grow
+  const bool spheres_size_cells = spheres >= std::cbrt(box_volume / n) || model_.neighbour_lists_from_start;
+  if (mu > 0 && spheres_size_cells && one_size && n < NeighbourLists::kMaxParticles && one_level_for_all()) {
+    CellTree::Layout wide = layout;
+    wide.top_cell_size = std::max(spheres, std::cbrt(box_volume / n));
+    wide.smallest_diameter = kNever;
+    const std::vector<CellTree::Level> levels = CellTree::plan_levels(wide);
+    if (levels.size() == 1 && levels[0].fit >= 2 * rate_max_ * s * (1 + 2 * mu) * (1 + 1e-12)) {
+      layout = wide;
+      lists_on_ = true;
+    }
+  }
   // The old tree goes first: building the new one beside it made the peak memory of a
   // polydisperse pack (16 cells per particle) two trees.
   tree_ = CellTree();
@@ -199,6 +242,7 @@ void LsEngine::rebuild() {
   for (Body& b : body_) b.t = 0;
   now_ = 0;
   queue_.reset(n);
+  if (lists_on_) build_lists();
   for (std::uint32_t i = 0; i < n; ++i) predict(i);
 }
 
@@ -267,9 +311,14 @@ double LsEngine::transfer_event(std::uint32_t i, std::uint8_t& aux) const {
   return best;
 }
 
+double LsEngine::growth_fit(int level) const {
+  const double fit = tree_.level(level).fit;
+  return lists_on_ ? fit / (1 + 2 * model_.neighbour_list_margin) : fit;
+}
+
 double LsEngine::outgrow_event(std::uint32_t i) const {
   const int l = tree_.address(i).level;
-  double fit = tree_.level(l).fit;
+  double fit = growth_fit(l);
   if (l == 0) fit = std::min(fit, largest_diameter_);
   // r_i = a_i s reaches fit/2 at s = fit / (2 a_i).
   return std::max(fit / (2 * rate_[i]) - growth_scale(), 0.0);
@@ -277,8 +326,10 @@ double LsEngine::outgrow_event(std::uint32_t i) const {
 
 double LsEngine::cell_stay_time(std::uint32_t j) const {
   std::uint8_t aux = 0;
-  // transfer_event measures from j's state at its last update, outgrow_event from now.
-  return std::min(body_[j].t + transfer_event(j, aux), now_ + outgrow_event(j));
+  // transfer_event and escape_event measure from j's state at its last update, outgrow_event
+  // from now.
+  const double leave = lists_on_ ? escape_event(j) : transfer_event(j, aux);
+  return std::min(body_[j].t + leave, now_ + outgrow_event(j));
 }
 
 // The subtree bounds are those of the search before its candidates were batched by cell: one
@@ -385,11 +436,14 @@ void LsEngine::test_batch(Swept& best, std::uint32_t keep) const {
   // Selects, not branches: which candidate improves on the best is unpredictable.
   double earliest = best.time;
   int first = -1;
+  std::uint64_t tested = 0;
   for (int k = 0; k < split; ++k) {
+    tested += b.id[k] != best.self;
     const bool earlier = (times[k] < earliest) & (b.id[k] != best.self);
     earliest = earlier ? times[k] : earliest;
     first = earlier ? k : first;
   }
+  candidates_ += tested;
   if (first >= 0) {
     best.time = earliest;
     best.partner = b.id[first];
@@ -543,9 +597,14 @@ void LsEngine::predict(std::uint32_t i) {
   // without predicting afresh there, and the search relies on that twice: subtrees are ruled
   // out by the cells' boxes, and a candidate j is only trusted to stay in its cell until j's own
   // transfer (when j searches afresh).
+  ++predictions_;
   std::uint8_t aux = 0;
   best.time = outgrow_event(i);
   best.kind = EventKind::outgrow;
+  if (lists_on_) {
+    predict_from_list(i, best);
+    return;
+  }
   const double transfer = transfer_event(i, aux);
   if (transfer < best.time) {
     best.time = transfer;
@@ -570,6 +629,10 @@ void LsEngine::predict(std::uint32_t i) {
   // Same size and smaller: the 27 neighbours on i's level and their subtrees.
   scan_neighbourhood(i, home, true, best);
   test_batch(best, 0);
+  record_prediction(i, best);
+}
+
+void LsEngine::record_prediction(std::uint32_t i, const Swept& best) {
   Prediction& p = prediction_[i];
   p.kind = best.kind;
   p.aux = best.aux;
@@ -578,6 +641,52 @@ void LsEngine::predict(std::uint32_t i) {
     p.partner_course = prediction_[best.partner].course;
   }
   queue_.update(i, now_ + best.time);
+}
+
+void LsEngine::predict_from_list(std::uint32_t i, Swept& best) {
+  // The candidates' states are loaded as soon as the list arrives: they are independent misses.
+  const NeighbourLists::List& list = lists_.list(i);
+  const int count = list.count;
+  // Their course counts too: the one of the partner found is recorded with the prediction.
+  for (int k = 0; k < count; ++k) {
+    const std::uint32_t j = NeighbourLists::id_of(list.entries[k]);
+    __builtin_prefetch(&body_[j]);
+    __builtin_prefetch(&prediction_[j]);
+  }
+  // A particle that stays in its bounding sphere cannot collide before its escape, nor can its
+  // candidates be trusted past theirs (see do_escape): the escape bounds the search as the
+  // transfer does for the cells.
+  const double escape = escape_event(i);
+  if (escape < best.time) {
+    best.time = escape;
+    best.kind = EventKind::escape;
+  }
+  std::uint8_t aux = 0;
+  const double wall = wall_events(i, body_[i].x, aux);
+  if (wall < best.time) {
+    best.time = wall;
+    best.kind = EventKind::wall;
+    best.aux = aux;
+  }
+  best.bound();
+  if (list.overflowed) [[unlikely]] {
+    // Entries are missing: the 27 cells around i's centre hold every overlapping sphere.
+    scan_neighbourhood(i, tree_.address(i), false, best);
+  } else {
+    CandidateBatch& b = best.batch;  // empty; a list fits one batch (capacity >= kCapacity)
+    static_assert(NeighbourLists::kCapacity <= CandidateBatch::capacity);
+    for (int k = 0; k < count; ++k) {
+      const std::uint32_t e = list.entries[k];
+      const Vec3& shift = image_shift_[NeighbourLists::image_of(e)];
+      b.id[k] = NeighbourLists::id_of(e);
+      b.shift_x[k] = shift.x;
+      b.shift_y[k] = shift.y;
+      b.shift_z[k] = shift.z;
+    }
+    b.count = count;
+  }
+  test_batch(best, 0);
+  record_prediction(i, best);
 }
 
 // ---- processing ----------------------------------------------------------------------------
@@ -613,11 +722,15 @@ LsEvent LsEngine::step() {
     __builtin_prefetch(&prediction_[k]);
     __builtin_prefetch(&body_[k]);
     __builtin_prefetch(&tree_.address(k));
+    // With neighbour lists a prediction starts with the list, a miss otherwise at N >= 1e5.
+    if (lists_on_) prefetch_list(k);
   }
   __builtin_prefetch(&tree_.address(e.i));
+  if (lists_on_) prefetch_list(e.i);
   if (e.kind == EventKind::pair && e.valid) {
     __builtin_prefetch(&body_[e.j]);
     __builtin_prefetch(&tree_.address(e.j));
+    if (lists_on_) prefetch_list(e.j);
   }
   switch (e.kind) {
     case EventKind::pair:
@@ -634,6 +747,7 @@ LsEvent LsEngine::step() {
     case EventKind::wall: do_wall(e.i, e.aux); break;
     case EventKind::transfer: do_transfer(e.i, e.aux); break;
     case EventKind::outgrow: do_outgrow(e.i); break;
+    case EventKind::escape: do_escape(e.i); break;
     case EventKind::none: break;
   }
   if (e.is_collision()) ++collisions_;
@@ -641,6 +755,7 @@ LsEvent LsEngine::step() {
   const std::uint32_t next = queue_.top();
   __builtin_prefetch(&prediction_[next]);
   __builtin_prefetch(&body_[next]);
+  if (lists_on_) prefetch_list(next);
   return e;
 }
 
@@ -697,7 +812,7 @@ void LsEngine::do_transfer(std::uint32_t i, std::uint8_t aux) {
 void LsEngine::do_outgrow(std::uint32_t i) {
   CellAddress c = tree_.address(i);
   if (c.level == 0) {
-    if (tree_.level(0).fit >= largest_diameter_) {
+    if (growth_fit(0) >= largest_diameter_) {
       // The particle has reached the largest admissible diameter; nothing may grow further.
       size_limit_ = true;
       advance(i);
@@ -754,6 +869,7 @@ double LsEngine::pseudotemperature() const {
 std::size_t LsEngine::memory_bytes() const {
   const std::size_t n = size();
   return n * (sizeof(Body) + sizeof(double) + sizeof(std::uint32_t) + sizeof(Prediction)) +
+         lists_.memory_bytes() +
          static_cast<std::size_t>(queue_.size()) * (16 + 4) + tree_.memory_bytes() + model_.rates.capacity() * 8;
 }
 

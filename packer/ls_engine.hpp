@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 /// @file The event-driven core of the Lubachevsky-Stillinger packer (seed paper, section III):
 /// lazy particle states, one predicted event per particle in an EventQueue, and the CellTree
-/// search that finds each particle's next collision.
+/// search that finds each particle's next collision; for one-level trees, neighbour lists of
+/// bounding spheres (NeighbourLists) instead, indexed by the same cells.
 ///
 /// The engine knows nothing of passes, jamming or targets: the driver (ls_pack.cpp) steps it and
 /// decides when to stop. Time is kept relative to the last resynchronisation; the growth scale
@@ -17,6 +18,7 @@
 #include "packer/event_queue.hpp"
 #include "packer/huge_page_allocator.hpp"
 #include "packer/ls_candidate_batch.hpp"
+#include "packer/neighbour_lists.hpp"
 #include "packer/vec3.hpp"
 
 namespace packforge {
@@ -29,9 +31,17 @@ struct LsModel {
   /// Growth scale beyond which the run will not go (a target fraction's), or +infinity; sizes
   /// the top cells.
   double final_scale_bound = 0;
+  /// mu of PackOptions::neighbour_list_margin (0: no neighbour lists).
+  double neighbour_list_margin = 0;
+  /// Neighbour lists also before the bounding spheres size the cells (the dilute start, where
+  /// the cell search is cheaper; see LsEngine::rebuild): for tests, whose small packs would
+  /// otherwise reach the lists late or (with walls) never.
+  bool neighbour_lists_from_start = false;
 };
 
-enum class EventKind : std::uint8_t { none, pair, wall, transfer, outgrow };
+/// transfer: a particle crosses a cell face (cell search); escape: a particle reaches the surface
+/// of its bounding sphere (neighbour lists).
+enum class EventKind : std::uint8_t { none, pair, wall, transfer, outgrow, escape };
 
 /// An event as the engine sees it. Particle numbers are the engine's internal ones: it renumbers
 /// particles spatially at every rebuild; LsEngine::external_id() gives the caller's id.
@@ -58,6 +68,8 @@ class LsEngine {
 
   /// Number of particles N.
   std::uint32_t size() const { return static_cast<std::uint32_t>(rate_.size()); }
+  /// Growth rate a_i of internal particle @p i, world units per unit time.
+  double rate(std::uint32_t i) const { return rate_[i]; }
   /// The caller's id (index into the model's rates and the state vectors) of internal particle @p i.
   std::uint32_t external_id(std::uint32_t i) const { return external_[i]; }
   /// The clock, relative to the last resynchronisation.
@@ -113,9 +125,36 @@ class LsEngine {
     return queue_.time(i);
   }
   /// The time (relative to the last resynchronisation) until which another particle's search
-  /// trusts @p j to stay in its cell: j's next transfer or outgrowing of its cell, from j's
+  /// trusts @p j to stay where the search looked for it: j's next transfer (cell search) or
+  /// escape from its bounding sphere (neighbour lists), or its outgrowing of its cell, from j's
   /// current trajectory (for tests).
   double cell_stay_time(std::uint32_t j) const;
+
+  /// A particle's bounding sphere (neighbour lists): it stays inside until its escape event.
+  struct BoundingSphere {
+    Vec3 centre;        ///< in the box (wrapped), world units
+    double radius = 0;  ///< world units
+  };
+  /// True when predictions test neighbour lists (a one-level tree, and a margin > 0).
+  bool uses_neighbour_lists() const { return lists_on_; }
+  /// The neighbour lists (valid while uses_neighbour_lists()).
+  const NeighbourLists& neighbour_lists() const { return lists_; }
+  /// Internal particle @p i's bounding sphere (valid while uses_neighbour_lists()).
+  BoundingSphere bounding_sphere(std::uint32_t i) const {
+    return BoundingSphere{lists_.list(i).centre, lists_.list(i).radius};
+  }
+  /// The translation of image code @p image (NeighbourLists::image_code), world units.
+  const Vec3& image_shift(int image) const { return image_shift_[image]; }
+  /// Two bounding spheres overlap, the second seen through @p shift: the neighbour criterion
+  /// |c_j + shift - c_i| < R_i + R_j, widened by a hair for the rounding of the escape times.
+  bool bounding_spheres_overlap(std::uint32_t i, std::uint32_t j, const Vec3& shift) const;
+  /// Escapes from bounding spheres processed by this engine.
+  std::uint64_t escapes() const { return escapes_; }
+  /// Times a neighbour list overflowed its capacity (its owner then searched the cells).
+  std::uint64_t list_overflows() const { return overflows_; }
+  /// Predictions made by this engine, and the candidates they tested (i itself excluded).
+  std::uint64_t predictions() const { return predictions_; }
+  std::uint64_t candidates() const { return candidates_; }
   /// The current cell tree (for tests and statistics).
   const CellTree& tree() const { return tree_; }
   /// Bytes held by the engine (particle arrays, queue, tree).
@@ -139,6 +178,11 @@ class LsEngine {
   /// size classes best (see the .cpp), at growth scale @p s.
   double best_top_cell_stretch(const CellTree::Layout& layout, double s) const;
   void predict(std::uint32_t i);
+  /// predict() for neighbour lists: own events, then the candidates of i's list (or of the 27
+  /// cells around its sphere's centre when the list overflowed). @p best holds the outgrow event.
+  void predict_from_list(std::uint32_t i, Swept& best);
+  /// Stores @p best as i's prediction and its time as i's queue key.
+  void record_prediction(std::uint32_t i, const Swept& best);
   void advance(std::uint32_t i) {
     body_[i].x += body_[i].v * (now_ - body_[i].t);
     body_[i].t = now_;
@@ -162,6 +206,29 @@ class LsEngine {
   double wall_events(std::uint32_t i, const Vec3& position, std::uint8_t& aux) const;
   double transfer_event(std::uint32_t i, std::uint8_t& aux) const;
   double outgrow_event(std::uint32_t i) const;
+  /// The largest diameter a particle may reach before the tree must grow: the cell fit, less the
+  /// lists' margins (2 mu d) when the tree indexes bounding spheres.
+  double growth_fit(int level) const;
+  double escape_event(std::uint32_t i) const;
+  /// Bounding radius margin for particle @p i at the clock (see the .cpp).
+  double list_margin(std::uint32_t i) const;
+  void build_lists();
+  /// Adds @p i, whose bounding sphere is new, to the lists of every particle whose sphere overlaps
+  /// it, and those to its own.
+  void link(std::uint32_t i);
+  /// Takes @p i out of its neighbours' lists and empties its own.
+  void unlink(std::uint32_t i);
+  void add_to_list(std::uint32_t i, std::uint32_t entry) {
+    const bool was = lists_.list(i).overflowed;
+    if (!lists_.add(i, entry) && !was) ++overflows_;
+  }
+  void do_escape(std::uint32_t i);
+  /// Starts the loads of both cache lines of @p i's list (sphere, count, entries).
+  void prefetch_list(std::uint32_t i) const {
+    const char* p = static_cast<const char*>(lists_.pointer(i));
+    __builtin_prefetch(p);
+    __builtin_prefetch(p + 64);
+  }
   void do_pair(std::uint32_t i, std::uint32_t j);
   void do_wall(std::uint32_t i, std::uint8_t aux);
   void do_transfer(std::uint32_t i, std::uint8_t aux);
@@ -201,6 +268,11 @@ class LsEngine {
   CellTree tree_;
   double kinetic_ = 0;  // running sum of a_i^3 |v_i|^2
   std::uint64_t events_ = 0, collisions_ = 0, resyncs_ = 0, invalid_events_ = 0;
+  std::uint64_t escapes_ = 0, overflows_ = 0;
+  mutable std::uint64_t predictions_ = 0, candidates_ = 0;
+  bool lists_on_ = false;
+  NeighbourLists lists_;
+  Vec3 image_shift_[27];
   bool size_limit_ = false;
 };
 

@@ -64,6 +64,7 @@ void check_pack_options(const PackOptions& o) {
 LsModel make_model(const PackOptions& o) {
   LsModel m;
   m.domain = o.domain;
+  m.neighbour_list_margin = o.neighbour_list_margin;
   const auto& d = o.population.diameters;
   const double d_max = *std::max_element(d.begin(), d.end());
   m.fastest_rate = o.algorithm == GrowthAlgorithm::T ? 1.0 : o.growth_rate;

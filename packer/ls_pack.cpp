@@ -175,6 +175,10 @@ PackResult Driver::finish(std::string reason, double seconds) {
   r.packing_fraction = packing_fraction(r.pack);
   r.wall_seconds = base_.wall_seconds + seconds;
   r.invalid_events = engine_.invalid_events();
+  r.escapes = engine_.escapes();
+  r.list_overflows = engine_.list_overflows();
+  r.predictions = engine_.predictions();
+  r.candidates = engine_.candidates();
   r.stop_reason = std::move(reason);
   r.validation = validate(r.pack);
   auto& p = r.pack.provenance.parameters;

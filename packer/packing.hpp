@@ -83,6 +83,11 @@ struct PackOptions {
   /// Events between resynchronisations (advance all, rebase the clock, rebuild cells and
   /// predictions); 0 picks 100 N.
   std::uint64_t resync_interval = 0;
+  /// Margin mu of the neighbour lists of packs whose cell tree has one level (monodisperse and
+  /// narrow size distributions): each particle's bounding sphere is its radius plus mu times its
+  /// diameter (packer/neighbour_lists.hpp). 0 searches the cells instead. It changes only the
+  /// search, not the physics: packs differ by rounding alone.
+  double neighbour_list_margin = 0.1;
   /// Test mode: called at the end of every pass with the pack at that instant (costs O(N) per
   /// pass). May be empty.
   std::function<void(const Pack&)> on_pass;
@@ -99,6 +104,9 @@ struct PackResult {
   /// Pair events of this call (since the resume, for resume()) whose partner had changed course
   /// since they were predicted (an engine statistic, for benchmarks).
   std::uint64_t invalid_events = 0;
+  /// Engine statistics of this call as invalid_events: escapes from bounding spheres, lists that
+  /// overflowed their capacity, predictions, and candidates those predictions tested.
+  std::uint64_t escapes = 0, list_overflows = 0, predictions = 0, candidates = 0;
   /// "jammed", "target fraction reached", "jammed below target fraction", "event limit",
   /// "wall-clock limit", "size limit" (a particle reached the largest admissible diameter)
   std::string stop_reason;

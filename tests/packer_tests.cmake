@@ -8,7 +8,7 @@ packforge_test(test_ls_oracle
   SOURCES unit/test_ls_oracle.cpp
   LIBS packforge::packer)
 packforge_test(test_ls_queue_bound
-  SOURCES unit/test_ls_queue_bound.cpp unit/test_ls_search_completeness.cpp
+  SOURCES unit/test_ls_queue_bound.cpp unit/test_ls_search_completeness.cpp unit/test_ls_neighbour_lists.cpp
   LIBS packforge::packer)
 packforge_test(test_ls_pack
   SOURCES unit/test_ls_pack.cpp

@@ -14,7 +14,9 @@ using test::run_oracle;
 class LsOracleLong : public testing::TestWithParam<OracleCase> {};
 
 TEST_P(LsOracleLong, TreeFindsTheSameNextCollisionAsBruteForce) {
-  run_oracle(GetParam(), 300, GetParam().polydisperse ? 0.01 : 1.0);
+  // The periodic box switches from the cell search to neighbour lists at a rebuild, as packs do
+  // (the walled boxes of 300 spheres would do so late, if at all: they start on the lists).
+  run_oracle(GetParam(), 300, GetParam().polydisperse ? 0.01 : 1.0, GetParam().box != test::Box::periodic);
 }
 
 INSTANTIATE_TEST_SUITE_P(

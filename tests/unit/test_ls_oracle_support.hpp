@@ -26,16 +26,21 @@ inline std::string case_name(const testing::TestParamInfo<OracleCase>& info) {
 }
 
 /// Steps the engine and checks every binary or wall collision against the brute force.
-inline void run_oracle(const OracleCase& c, std::size_t n, double initial_temperature) {
+/// @param lists_from_start one-size packs predict from neighbour lists from the start, instead of
+///   from the rebuild at which the bounding spheres size the cells (LsModel)
+inline void run_oracle(const OracleCase& c, std::size_t n, double initial_temperature, bool lists_from_start = true) {
   const std::vector<double> d =
       c.polydisperse ? bidisperse(n / 10, n - n / 10, 10.0) : monodisperse(n);
   PackOptions o = make_options(c.box, d, c.polydisperse ? 0.2 : 0.45);
   o.initial_temperature = initial_temperature;
-  const LsModel model = make_model(o);
+  LsModel model = make_model(o);
+  model.neighbour_lists_from_start = lists_from_start;
   const PackCheckpoint start = make_initial_state(o, model);
   LsEngine engine(model, start.growth_scale, start.positions, start.velocities);
   // Warm up unchecked until the pack is dense enough for collisions to dominate.
   while (engine.collisions() < 3 * n && !engine.size_limit_reached()) engine.step();
+  // One-level trees predict from neighbour lists, deeper ones search the cells.
+  if (lists_from_start) EXPECT_EQ(engine.uses_neighbour_lists(), !c.polydisperse);
   std::size_t checked = 0;
   for (std::size_t k = 0; k < c.events && !engine.size_limit_reached(); ++k) {
     const LsEvent next = engine.peek();
@@ -66,6 +71,7 @@ inline void run_oracle(const OracleCase& c, std::size_t n, double initial_temper
     if (k % 2500 == 2499) engine.resynchronise();  // the rebuilt tree must agree too
   }
   EXPECT_GT(checked, c.events / 20);
+  EXPECT_EQ(engine.uses_neighbour_lists(), !c.polydisperse);
 }
 
 }  // namespace packforge::test

@@ -51,10 +51,12 @@ TEST_P(LsQueueBound, KeysBoundEveryPairAtEveryStep) {
   const std::vector<double> d = c.polydisperse ? test::bidisperse(n / 10, n - n / 10, 10.0) : test::monodisperse(n);
   PackOptions o = test::make_options(c.box, d, c.polydisperse ? 0.2 : 0.45);
   o.initial_temperature = c.polydisperse ? 0.01 : 100.0;
-  const LsModel model = make_model(o);
+  LsModel model = make_model(o);
+  model.neighbour_lists_from_start = true;  // small packs, walled boxes: lists from the start
   const PackCheckpoint start = make_initial_state(o, model);
   LsEngine engine(model, start.growth_scale, start.positions, start.velocities);
   while (engine.collisions() < 3 * n && !engine.size_limit_reached()) engine.step();
+  EXPECT_EQ(engine.uses_neighbour_lists(), !c.polydisperse);  // one-level trees: neighbour lists
   const std::uint64_t invalid_before = engine.invalid_events();
   for (std::size_t k = 0; k < 1500 && !engine.size_limit_reached(); ++k) {
     expect_keys_bound_every_pair(engine, k);

@@ -4,7 +4,9 @@
 /// usually still found by the other particle's own prediction, and the queue invariant and the
 /// next-collision oracle do not see the miss. Here a particle predicts afresh and must find, by
 /// itself, every contact that happens before its event with a particle that stays in its cell
-/// until then: that is what the search promises (seed section III; packer/ls_engine.cpp).
+/// until then (in its bounding sphere, where the tree has one level and neighbour lists replace
+/// the cell search): that is what the search promises (seed section III; packer/ls_engine.cpp,
+/// LsEngine::do_escape).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -46,11 +48,13 @@ TEST_P(LsSearchCompleteness, EachSearchFindsEveryContactBeforeItsEvent) {
   }
   PackOptions o = test::make_options(c.box, d, c.fraction);
   o.initial_temperature = c.ratio == 1 ? 100.0 : 0.01;
-  const LsModel model = make_model(o);
+  LsModel model = make_model(o);
+  model.neighbour_lists_from_start = true;  // small packs, walled boxes: lists from the start
   const PackCheckpoint start = make_initial_state(o, model);
   LsEngine engine(model, start.growth_scale, start.positions, start.velocities);
   const std::uint32_t n = engine.size();
   while (engine.collisions() < 3 * n && !engine.size_limit_reached()) engine.step();
+  EXPECT_EQ(engine.uses_neighbour_lists(), c.ratio == 1);  // one-level trees: neighbour lists
   std::size_t searches = 0, contacts_found = 0;
   for (std::size_t k = 0; k < 60 && !engine.size_limit_reached(); ++k) {
     for (int s = 0; s < 7; ++s) engine.step();
@@ -63,7 +67,8 @@ TEST_P(LsSearchCompleteness, EachSearchFindsEveryContactBeforeItsEvent) {
         if (j == i) continue;
         const double contact = engine.now() + engine.brute_force_pair_time(i, j, horizon);
         if (contact > key + tolerance) continue;
-        // A contact at or before i's event with a particle that stays in its cell until then:
+        // A contact at or before i's event with a particle that stays in its cell (or bounding
+        // sphere) until then:
         // the search must have seen it, so i's event is no later.
         if (contact < engine.cell_stay_time(j) - tolerance) {
           ASSERT_LE(key, contact + tolerance)
