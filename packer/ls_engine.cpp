@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <numbers>
 #include <limits>
 
 #include "packer/compensated_sum.hpp"
@@ -28,6 +29,9 @@ constexpr double kTopCellMargin = 1.02;
 // smallest particles' level, within the memory target of 1 KB per particle.
 constexpr std::size_t kCellsPerParticleOneSize = 4;
 constexpr std::size_t kCellsPerParticle = 16;
+
+// One-size packs predict from neighbour lists from this packing fraction on (see rebuild()).
+constexpr double kListsFromFraction = 0.45;
 
 double squared_distance_to_box(const Vec3& p, const Vec3& lo, const Vec3& hi) {
   double d2 = 0;
@@ -176,15 +180,20 @@ void LsEngine::rebuild() {
     };
     return level_for(2 * rate_min_ * s) == level_for(2 * rate_max_ * s);
   };
-  // Only once the spheres size the cells, not the particle spacing (phi 0.286 for mu = 0.1): in
-  // the dilute start a sphere of half a spacing-wide cell is left after a short flight, and an
-  // escape (the lists of its old and new neighbours, the 27 cells) costs more than the transfer
-  // it replaces. Measured at N = 1e4 (bench/README.md, packer session 9): lists from the start
-  // 5.75 s, from phi 0.3 3.87 s, from 0.4 3.94 s.
+  // Only from phi = kListsFromFraction on. Below it a particle flies far between collisions and
+  // leaves its sphere often: an escape (the lists of its old and new neighbours, the 27 cells)
+  // costs more than the transfer it replaces. Replays of 3 M events at N = 1e5 (bench/README.md,
+  // packer session 9), CPU s, cell search against lists: 4.4 against 4.5-4.6 at phi 0.40 (mu 0.2
+  // and 0.3; escapes 17-28 % of events), 4.4 against 2.7 at 0.52 (mu 0.25; escapes 4 %), 3.9
+  // against 2.7 at 0.62 (mu 0.25).
+  double cubes = 0;
+  for (double a : rate_) cubes += a * a * a;
+  const double fraction = 4 * std::numbers::pi / (3 * model_.domain.volume()) * s * s * s * cubes;
+  const bool dense = fraction >= kListsFromFraction || model_.neighbour_lists_from_start;
+  // 2 R_max until the tree must grow.
   const double spheres = 2 * rate_max_ * std::max(std::min(s * kTopCellMargin, model_.final_scale_bound), s * (1 + 1e-12)) *
-                         (1 + 2 * mu);  // 2 R_max until the tree must grow
-  const bool spheres_size_cells = spheres >= std::cbrt(box_volume / n) || model_.neighbour_lists_from_start;
-  if (mu > 0 && spheres_size_cells && one_size && n < NeighbourLists::kMaxParticles && one_level_for_all()) {
+                         (1 + 2 * mu);
+  if (mu > 0 && dense && one_size && n < NeighbourLists::kMaxParticles && one_level_for_all()) {
     CellTree::Layout wide = layout;
     wide.top_cell_size = std::max(spheres, std::cbrt(box_volume / n));
     wide.smallest_diameter = kNever;

@@ -33,8 +33,8 @@ struct LsModel {
   double final_scale_bound = 0;
   /// mu of PackOptions::neighbour_list_margin (0: no neighbour lists).
   double neighbour_list_margin = 0;
-  /// Neighbour lists also before the bounding spheres size the cells (the dilute start, where
-  /// the cell search is cheaper; see LsEngine::rebuild): for tests, whose small packs would
+  /// Neighbour lists also below the packing fraction from which they pay (the dilute start,
+  /// where the cell search is cheaper; see LsEngine::rebuild): for tests, whose small packs would
   /// otherwise reach the lists late or (with walls) never.
   bool neighbour_lists_from_start = false;
 };

@@ -25,15 +25,13 @@ constexpr double kOverlapSlack = 1e-9;
 }  // namespace
 
 double LsEngine::list_margin(std::uint32_t i) const {
-  // delta_i = mu d_i (Donev et al.), but never past half the cell edge (2 R <= edge, so the 27
-  // cells around a centre hold every overlapping sphere). While the cells are much wider than
-  // the particles (the dilute start, cells of the particle spacing) half the free room is taken
-  // instead: a margin of mu d would make escapes, at every move of a fraction of a tiny
-  // diameter, the commonest event.
+  // The largest margin the cells allow: R = half the cell edge (2 R <= edge, so that the 27 cells
+  // around a centre hold every overlapping sphere). The cells are 1 + 2 mu times the largest
+  // diameter wide (with kTopCellMargin to grow), so this is delta = mu d (Donev et al.) plus
+  // the room left for growth: a margin of mu d alone made escapes 1.4 to 2 times as many
+  // (N = 1e4: 4.4 M instead of 2.1 M from the start, 9.2 s instead of 5.1 s CPU).
   const double r = rate_[i] * growth_scale();
-  const double room = 0.5 * tree_.level(0).fit - r;
-  const double margin = room;
-  return std::max(std::min(margin, room), 0.0);
+  return std::max(0.5 * tree_.level(0).fit - r, 0.0);
 }
 
 bool LsEngine::bounding_spheres_overlap(std::uint32_t i, std::uint32_t j, const Vec3& shift) const {

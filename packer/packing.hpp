@@ -83,11 +83,12 @@ struct PackOptions {
   /// Events between resynchronisations (advance all, rebase the clock, rebuild cells and
   /// predictions); 0 picks 100 N.
   std::uint64_t resync_interval = 0;
-  /// Margin mu of the neighbour lists of packs whose cell tree has one level (monodisperse and
-  /// narrow size distributions): each particle's bounding sphere is its radius plus mu times its
-  /// diameter (packer/neighbour_lists.hpp). 0 searches the cells instead. It changes only the
-  /// search, not the physics: packs differ by rounding alone.
-  double neighbour_list_margin = 0.1;
+  /// Margin mu of the neighbour lists of packs whose particles live on one level of the cell
+  /// tree (one size and narrow size distributions, from phi 0.45 on): the cells are 1 + 2 mu
+  /// largest diameters wide and each particle's bounding sphere half a cell edge, about its
+  /// radius plus mu times its diameter (packer/neighbour_lists.hpp). 0 searches the cells
+  /// instead. It changes only the search, not the physics: packs differ by rounding alone.
+  double neighbour_list_margin = 0.25;
   /// Test mode: called at the end of every pass with the pack at that instant (costs O(N) per
   /// pass). May be empty.
   std::function<void(const Pack&)> on_pass;

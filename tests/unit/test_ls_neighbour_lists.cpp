@@ -96,14 +96,12 @@ INSTANTIATE_TEST_SUITE_P(Fast, LsNeighbourLists,
                          testing::Values(Box::periodic, Box::rigid, Box::cylinder_periodic, Box::cylinder_rigid),
                          [](const testing::TestParamInfo<Box>& p) { return test::box_name(p.param); });
 
-// The dilute start searches the cells (spheres there would be left after short flights); the
-// first rebuild at which the spheres (2 R = 1.02 x 1.2 diameters for mu = 0.1) are as wide as the
-// particle spacing cbrt(V/N) switches to the lists: at phi = (pi/6) / 1.224^3 = 0.2856.
+// Below phi 0.45 the cells are searched (spheres there would be left after short flights); the
+// first rebuild at or above it switches to the lists.
 TEST(LsNeighbourLists, FromTheRebuildWhereTheSpheresSizeTheCells) {
   const std::size_t n = 200;
   PackOptions o = test::make_options(Box::periodic, test::monodisperse(n), 0.45);
   o.initial_temperature = 100.0;
-  ASSERT_EQ(o.neighbour_list_margin, 0.1);
   const LsModel model = make_model(o);
   const PackCheckpoint start = make_initial_state(o, model);
   LsEngine engine(model, start.growth_scale, start.positions, start.velocities);
@@ -119,9 +117,9 @@ TEST(LsNeighbourLists, FromTheRebuildWhereTheSpheresSizeTheCells) {
     engine.resynchronise();
   }
   ASSERT_TRUE(engine.uses_neighbour_lists());
-  EXPECT_LT(before, 0.2857);
-  EXPECT_GE(fraction(), 0.2855);
-  EXPECT_LT(fraction(), 0.32);
+  EXPECT_LT(before, 0.45);
+  EXPECT_GE(fraction(), 0.45);
+  EXPECT_LT(fraction(), 0.50);
 }
 
 // Lists off (margin 0) and multi-level trees search the cells.
