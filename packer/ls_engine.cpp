@@ -6,8 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <numbers>
 #include <limits>
+#include <numbers>
 
 #include "packer/compensated_sum.hpp"
 #include "packer/errors.hpp"
@@ -165,10 +165,10 @@ void LsEngine::rebuild() {
   // Neighbour lists for one size and narrow distributions (largest < 2 x smallest) whose
   // particles all live on one level (the tree has one level, or the dilute start of such a pack
   // subdivided its wide cells, and all live on the finer level). Wider distributions keep the
-  // cell search exactly, also early on when all their particles would fit one level. The cells then index the
-  // bounding spheres' centres, and must be at least 2 R_max wide for the 27 around a centre to
-  // hold every sphere that can overlap it: one level of cells wider by the margins (1 + 2 mu).
-  // A box too small for such cells keeps the cell search (the tests' smallest boxes, late).
+  // cell search exactly, also early on when all their particles would fit one level. The cells
+  // then index the bounding spheres' centres, and must be at least 2 R_max wide for the 27
+  // around a centre to hold every sphere that can overlap it: one level of cells wider by the
+  // margins (1 + 2 mu). A box too small for such cells keeps the cell search.
   const double mu = model_.neighbour_list_margin;
   lists_on_ = false;
   const auto one_level_for_all = [&] {

@@ -69,7 +69,10 @@ class NeighbourLists {
   /// Removes every entry of particle @p j from @p i's list (the last entries fill the gaps).
   void remove(std::uint32_t i, std::uint32_t j);
   /// Empties @p i's list and clears its overflow mark.
-  void clear(std::uint32_t i) { lists_[i].count = 0, lists_[i].overflowed = 0; }
+  void clear(std::uint32_t i) {
+    lists_[i].count = 0;
+    lists_[i].overflowed = 0;
+  }
   /// Bytes held.
   std::size_t memory_bytes() const { return lists_.capacity() * sizeof(List); }
 

@@ -4,11 +4,15 @@
 /// resumes to a valid pack.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
 #include <optional>
 
 #include "test_ls_scenes.hpp"
 #include "packer/errors.hpp"
 #include "packer/ls_checkpoint.hpp"
+#include "packer/ls_engine.hpp"
+#include "packer/ls_initial_state.hpp"
 #include "packer/packing.hpp"
 
 namespace packforge {
@@ -63,6 +67,42 @@ TEST(LsCheckpoint, ResumeIsBitIdenticalToTheUninterruptedRun) {
     EXPECT_TRUE(resumed.pack == whole.pack) << "from checkpoint " << k;
     EXPECT_EQ(resumed.events, whole.events);
     EXPECT_EQ(resumed.passes, whole.passes);
+  }
+}
+
+// The same for a monodisperse pack, whose dense phase predicts from neighbour lists: the lists
+// are built from scratch at every rebuild, so a resumed run has the uninterrupted one's lists.
+TEST(LsCheckpoint, ResumeIsBitIdenticalWithNeighbourLists) {
+  PackOptions o = test::make_options(Box::periodic, test::monodisperse(300), 0.5);
+  o.initial_temperature = 10;
+  o.jamming_epsilon = 1e-4;
+  o.resync_interval = 5000;
+  o.checkpoint_interval_seconds = 0;
+  std::vector<PackCheckpoint> taken;
+  o.on_checkpoint = [&](const PackCheckpoint& c) { taken.push_back(c); };
+  NullProgress progress;
+  const PackResult whole = pack(o, progress);
+  o.on_checkpoint = nullptr;
+  // Checkpoints in the dense phase (phi >= 0.5 > 0.45, where the lists are on).
+  const LsModel model = make_model(o);
+  const auto fraction = [&](const PackCheckpoint& c) {
+    double sum = 0;
+    for (double a : model.rates) sum += 4.0 / 3.0 * std::numbers::pi * std::pow(a * c.growth_scale, 3);
+    return sum / o.domain.volume();
+  };
+  std::vector<std::size_t> dense;
+  for (std::size_t k = 0; k < taken.size(); ++k) {
+    if (fraction(taken[k]) >= 0.5) dense.push_back(k);
+  }
+  ASSERT_GE(dense.size(), 2u);
+  for (std::size_t k : {dense.front(), dense.back()}) {
+    const PackCheckpoint c = deserialize_checkpoint(serialize_checkpoint(taken[k]));
+    const PackResult resumed = resume(o, c, progress);
+    EXPECT_TRUE(resumed.pack == whole.pack) << "from checkpoint " << k;
+    EXPECT_EQ(resumed.events, whole.events);
+    EXPECT_EQ(resumed.passes, whole.passes);
+    EXPECT_TRUE(LsEngine(model, c.growth_scale, c.positions, c.velocities).uses_neighbour_lists())
+        << "the lists are on from checkpoint " << k;
   }
 }
 

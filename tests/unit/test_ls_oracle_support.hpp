@@ -40,7 +40,9 @@ inline void run_oracle(const OracleCase& c, std::size_t n, double initial_temper
   // Warm up unchecked until the pack is dense enough for collisions to dominate.
   while (engine.collisions() < 3 * n && !engine.size_limit_reached()) engine.step();
   // One-level trees predict from neighbour lists, deeper ones search the cells.
-  if (lists_from_start) EXPECT_EQ(engine.uses_neighbour_lists(), !c.polydisperse);
+  if (lists_from_start) {
+    EXPECT_EQ(engine.uses_neighbour_lists(), !c.polydisperse);
+  }
   std::size_t checked = 0;
   for (std::size_t k = 0; k < c.events && !engine.size_limit_reached(); ++k) {
     const LsEvent next = engine.peek();
