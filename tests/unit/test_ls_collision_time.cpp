@@ -242,5 +242,32 @@ TEST(LsCollisionTime, SphereEscapeMatchesBisection) {
   EXPECT_EQ(sphere_escape_time({0, 0, 0}, {1, 0, 0}, -1e-17, 1.0), 0.0);
 }
 
+// A particle within an ulp or two of its bounding sphere's surface and moving along it, 1e5 to 1e9
+// times as fast as it grows (T0 >= 1e9 in Eq. (5)): it leaves the sphere almost at once. In the
+// discriminant |a p + room w|^2 - |p x w|^2 the two terms are then both ~|w|^2 room^2 and differ
+// by |w|^2 qc + a^2 |p|^2, far below their rounding; a negative or too small result made the
+// escape late (at room / rate, the growth alone filling the sphere), and the particle flew out
+// of its sphere unseen by the lists. An escape may be early (it only renews the list), never late:
+// at the predicted time the particle is still inside to rounding.
+TEST(LsCollisionTime, SphereEscapeOfAFastParticleGrazingTheSurfaceIsNotLate) {
+  Random random(31);
+  for (int k = 0; k < 20000; ++k) {
+    const double room = std::pow(10.0, random.uniform(-3, 0));
+    const Vec3 dir = random_unit(random);
+    double distance = std::nextafter(room, 0.0);
+    for (int ulp = 0; ulp < k % 4; ++ulp) distance = std::nextafter(distance, 0.0);
+    const Vec3 p = dir * distance;
+    Vec3 t = random_unit(random);
+    t = t - dir * dot(t, dir);
+    t = t * (1 / norm(t));
+    const double rate = std::pow(10.0, random.uniform(-4, 0));
+    const double speed = rate * std::pow(10.0, random.uniform(5, 9));
+    const Vec3 w = t * speed + dir * (speed * 1e-9 * random.uniform(-1, 1));
+    const double tau = sphere_escape_time(p, w, room, rate);
+    const double outside = norm(p + w * tau) + rate * tau - room;
+    ASSERT_LE(outside, 1e-12 * room) << "case " << k << ": escape at " << tau << " is late";
+  }
+}
+
 }  // namespace
 }  // namespace packforge
