@@ -121,10 +121,11 @@ inline double cylinder_contact_time(const Vec3& p, const Vec3& w, double room, d
 /// while the particle is inside (R - r - a tau > 0 there, so the squared equation has no earlier
 /// crossing).
 ///
-/// Without cancellation: qc = (room - |p|)(room + |p|), and the discriminant
-/// qb^2 - qa qc = |a p + room w|^2 - |p x w|^2 (the terms a^2 room^2 cancel exactly on paper, and
-/// in floating point they would leave nothing of a slow particle's |w|^2 room^2). The roots are
-/// then taken as in first_downward_root().
+/// Without cancellation: qc = (room - |p|)(room + |p|), and the discriminant qb^2 - qa qc as
+/// qb^2 + (|w| - a)(|w| + a) qc for a particle faster than it grows (all terms >= 0), and as
+/// |a p + room w|^2 - |p x w|^2 for a slower one (the terms a^2 room^2 cancel exactly on paper,
+/// and in floating point they would leave nothing of a slow particle's |w|^2 room^2). The roots
+/// are then taken as in first_downward_root().
 /// @param p the particle's centre minus the bounding sphere's centre, world units
 /// @param w the particle's velocity, world units per unit time
 /// @param room R - r, the bounding radius less the particle's radius now, world units
@@ -138,10 +139,21 @@ inline double sphere_escape_time(const Vec3& p, const Vec3& w, double room, doub
   const double qa = rate * rate - norm2(w);
   const double qb = -dot(p, w) - room * rate;
   const double qc = (room - distance) * (room + distance);
-  const Vec3 spread = p * rate + w * room;
-  const Vec3 turn{p.y * w.z - p.z * w.y, p.z * w.x - p.x * w.z, p.x * w.y - p.y * w.x};  // p x w
-  const double disc = norm2(spread) - norm2(turn);
-  if (disc < 0) return fill;  // only by rounding: g has a root before room / rate
+  const double speed = std::sqrt(norm2(w));
+  double disc;
+  if (speed >= rate) {
+    // Faster than it grows: qb^2 - qa qc = qb^2 + (|w| - a)(|w| + a) qc, a sum of terms >= 0.
+    // (The form below cancels here: for a particle at the surface moving along it both of its
+    // terms are ~|w|^2 room^2 and differ by |w|^2 qc, below their rounding at |w| > 1e5 a.)
+    disc = qb * qb + (speed - rate) * (speed + rate) * qc;
+  } else {
+    const Vec3 spread = p * rate + w * room;
+    const Vec3 turn{p.y * w.z - p.z * w.y, p.z * w.x - p.x * w.z, p.x * w.y - p.y * w.x};  // p x w
+    disc = norm2(spread) - norm2(turn);
+  }
+  // Only by rounding, at the surface: escape now (an early escape only renews the list; a late
+  // one would let the particle leave its sphere).
+  if (disc < 0) return 0.0;
   double tau = fill;
   if (qb < 0) {
     tau = qc / (std::sqrt(disc) - qb);
