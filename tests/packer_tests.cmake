@@ -24,3 +24,10 @@ packforge_test(test_ls_oracle_long
   SOURCES unit/test_ls_oracle_long.cpp
   LIBS packforge::packer
   LABELS slow)
+packforge_test(test_ls_neighbour_lists_stress
+  SOURCES unit/test_ls_neighbour_lists_stress.cpp
+  LIBS packforge::packer)
+packforge_test(test_ls_neighbour_lists_jamming
+  SOURCES unit/test_ls_neighbour_lists_jamming.cpp
+  LIBS packforge::packer
+  LABELS slow)
