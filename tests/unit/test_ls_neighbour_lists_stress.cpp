@@ -1,14 +1,16 @@
 // SPDX-License-Identifier: MIT
 /// @file An adversarial review of the neighbour lists (packer/neighbour_lists.hpp) at the edges
-/// of their domain: T0 from 1e-3 to 1e9, the a-algorithm at a = 0.05 and 50, a size ratio of 1.9
-/// and 1.2 (a ratio of 1.4 and more is on two levels at most rebuilds, and there
-/// the rebuilds switch the lists off and on), boxes only 1, 2 and 3 cells wide (a neighbour cell seen
-/// through several images), rigid walls and the cylinder. At every step every particle is inside
+/// of their domain: T0 from 1e-3 to 1e9, margins mu 0.02 and 2 (lists that overflow into the
+/// 27-cell search), the a-algorithm at a = 0.05 and 50, size ratios 1.2 and 1.9 (a ratio of 1.4
+/// and more is on two levels at most rebuilds, which then switch the lists off and on), boxes
+/// only 1, 2 and 3 cells wide (a neighbour cell seen through several images), rigid walls and
+/// the cylinder. At every step every particle is inside
 /// its bounding sphere (the escape is never late), and every collision the engine predicts is
 /// the first one an O(N^2) search finds (no collision is missed). (Whole pack() runs with the
 /// lists: test_ls_neighbour_lists_jamming.cpp.)
 #include <gtest/gtest.h>
 
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -40,7 +42,13 @@ void expect_inside_spheres(const LsEngine& engine, const Domain& domain, std::si
 ///   switch them off and on again (size ratios from ~1.4 on, whose classes the top-cell stretch
 ///   may put on two levels), and the run must only have spent some steps with them
 /// @param cells_per_axis if given, receives the top cells along x after the warm-up
-void run_checked(const PackOptions& o, std::size_t events, bool lists_throughout, int* cells_per_axis = nullptr) {
+/// What happened in the checked window.
+struct Window {
+  std::uint64_t escapes = 0, overflows = 0;
+};
+
+/// @return the escapes and list overflows of the checked window
+Window run_checked(const PackOptions& o, std::size_t events, bool lists_throughout, int* cells_per_axis = nullptr) {
   LsModel model = make_model(o);
   model.neighbour_lists_from_start = true;
   const PackCheckpoint start = make_initial_state(o, model);
@@ -50,36 +58,38 @@ void run_checked(const PackOptions& o, std::size_t events, bool lists_throughout
   const std::size_t warm = lists_throughout ? 3 * n : 0;
   while (engine.collisions() < warm && !engine.size_limit_reached()) engine.step();
   if (cells_per_axis) *cells_per_axis = engine.tree().level(0).cells[0];
-  const std::uint64_t escapes = engine.escapes();
+  const std::uint64_t escapes = engine.escapes(), overflows = engine.list_overflows();
   std::size_t checked = 0, with_lists = 0;
   for (std::size_t k = 0; k < events && !engine.size_limit_reached(); ++k) {
     if (lists_throughout) {
-      ASSERT_TRUE(engine.uses_neighbour_lists()) << "step " << k << ", resyncs " << engine.resynchronisations();
+      EXPECT_TRUE(engine.uses_neighbour_lists()) << "step " << k << ", resyncs " << engine.resynchronisations();
+      if (testing::Test::HasFailure()) return {};
     }
     if (engine.uses_neighbour_lists()) {
       ++with_lists;
       expect_inside_spheres(engine, o.domain, k);
-      if (testing::Test::HasFatalFailure()) return;
+      if (testing::Test::HasFatalFailure()) return {};
     }
     const LsEvent next = engine.peek();
-    ASSERT_NE(next.kind, EventKind::none);
+    EXPECT_NE(next.kind, EventKind::none);
     if (next.is_collision()) {
       const double horizon = (next.time - engine.now()) * (1 + 1e-6) + 1e-9 * engine.growth_scale();
       const LsEvent truth = engine.brute_force_next_collision(horizon);
-      ASSERT_NE(truth.kind, EventKind::none);
-      ASSERT_NEAR(truth.time, next.time, 1e-9 * engine.growth_scale())
+      EXPECT_NE(truth.kind, EventKind::none);
+      EXPECT_NEAR(truth.time, next.time, 1e-9 * engine.growth_scale())
           << "event " << k << ": engine " << next.i << "-" << next.j << " (kind " << int(next.kind) << ") at "
           << next.time << ", brute force " << truth.i << "-" << truth.j << " (kind " << int(truth.kind) << ") at "
           << truth.time;
+      if (testing::Test::HasFailure()) return {};
       ++checked;
     }
     engine.step();
     if (k % 3000 == 2999) engine.resynchronise();
   }
   EXPECT_GT(with_lists, lists_throughout ? events - 1 : 100) << "steps with the lists on";
-  EXPECT_GT(engine.escapes(), escapes) << "the window held escapes";
   // A hot pack (T0 1e9) from the start is dilute: nearly all its events are escapes.
   EXPECT_GT(checked, 20u) << "escapes " << engine.escapes() - escapes;
+  return {engine.escapes() - escapes, engine.list_overflows() - overflows};
 }
 
 struct StressCase {
@@ -89,7 +99,11 @@ struct StressCase {
   GrowthAlgorithm algorithm;
   double parameter;  ///< T0 or a
   bool lists_throughout;
+  double margin = 0.25;  ///< mu
 };
+
+/// gtest prints the case by its name (not its bytes).
+void PrintTo(const StressCase& c, std::ostream* os) { *os << c.name; }
 
 class LsNeighbourListsStress : public testing::TestWithParam<StressCase> {};
 
@@ -98,7 +112,15 @@ TEST_P(LsNeighbourListsStress, NoCollisionMissedAndNoEscapeLate) {
   PackOptions o = test::make_options(c.box, c.diameters, 0.45);
   o.algorithm = c.algorithm;
   (c.algorithm == GrowthAlgorithm::T ? o.initial_temperature : o.growth_rate) = c.parameter;
-  run_checked(o, 12000, c.lists_throughout);
+  o.neighbour_list_margin = c.margin;
+  const Window w = run_checked(o, 12000, c.lists_throughout);
+  if (c.margin >= 2) {
+    // Spheres 1 + 2 x 2 diameters wide hold more than a list's 23 entries: the 27-cell fallback
+    // (and the room lasts the window: no escape).
+    EXPECT_GT(w.overflows, 0u);
+  } else {
+    EXPECT_GT(w.escapes, 0u) << "the window held escapes";
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -112,7 +134,9 @@ INSTANTIATE_TEST_SUITE_P(
                     StressCase{"PeriodicRatio19", Box::periodic, test::bidisperse(75, 75, 1.9), GrowthAlgorithm::T, 1.0, false},
                     StressCase{"RigidA005Ratio12", Box::rigid, test::bidisperse(75, 75, 1.2), GrowthAlgorithm::a, 0.05, true},
                     StressCase{"CylinderPeriodicRatio12", Box::cylinder_periodic, test::bidisperse(75, 75, 1.2),
-                               GrowthAlgorithm::T, 1.0, true}),
+                               GrowthAlgorithm::T, 1.0, true},
+                    StressCase{"PeriodicMargin002", Box::periodic, test::monodisperse(150), GrowthAlgorithm::T, 1.0, true, 0.02},
+                    StressCase{"RigidMargin2Overflows", Box::rigid, test::monodisperse(150), GrowthAlgorithm::T, 1.0, true, 2.0}),
     [](const testing::TestParamInfo<StressCase>& p) { return p.param.name; });
 
 // Boxes 1, 2 and 3 cells wide: a neighbour cell is then seen through two or three images (and
@@ -122,7 +146,7 @@ TEST(LsNeighbourListsStress, TinyPeriodicBoxes) {
     PackOptions o = test::make_options(Box::periodic, test::monodisperse(n), 0.45);
     o.initial_temperature = 10;
     int got = 0;
-    run_checked(o, 6000, true, &got);
+    EXPECT_GT(run_checked(o, 6000, true, &got).escapes, 0u);
     EXPECT_EQ(got, cells) << n << " particles";
     if (testing::Test::HasFailure()) return;
   }
