@@ -121,8 +121,8 @@ inline double cylinder_contact_time(const Vec3& p, const Vec3& w, double room, d
 /// while the particle is inside (R - r - a tau > 0 there, so the squared equation has no earlier
 /// crossing).
 ///
-/// Without cancellation: qc = (room - |p|)(room + |p|), and the discriminant qb^2 - qa qc as
-/// qb^2 + (|w| - a)(|w| + a) qc for a particle faster than it grows (all terms >= 0), and as
+/// Without cancellation: qc = (room - |p|)(room + |p|), and the discriminant qb^2 - qa qc as it
+/// stands for a particle faster than it grows (qa <= 0: both terms >= 0), and as
 /// |a p + room w|^2 - |p x w|^2 for a slower one (the terms a^2 room^2 cancel exactly on paper,
 /// and in floating point they would leave nothing of a slow particle's |w|^2 room^2). The roots
 /// are then taken as in first_downward_root().
@@ -139,13 +139,14 @@ inline double sphere_escape_time(const Vec3& p, const Vec3& w, double room, doub
   const double qa = rate * rate - norm2(w);
   const double qb = -dot(p, w) - room * rate;
   const double qc = (room - distance) * (room + distance);
-  const double speed = std::sqrt(norm2(w));
   double disc;
-  if (speed >= rate) {
-    // Faster than it grows: qb^2 - qa qc = qb^2 + (|w| - a)(|w| + a) qc, a sum of terms >= 0.
-    // (The form below cancels here: for a particle at the surface moving along it both of its
-    // terms are ~|w|^2 room^2 and differ by |w|^2 qc, below their rounding at |w| > 1e5 a.)
-    disc = qb * qb + (speed - rate) * (speed + rate) * qc;
+  if (qa <= 0) {
+    // Faster than it grows: qb^2 - qa qc is a sum of terms >= 0 (-qa = |w|^2 - a^2, qc >= 0),
+    // so nothing cancels. (The form below does here: for a particle at the surface moving along
+    // it both of its terms are ~|w|^2 room^2 and differ by |w|^2 qc, below their rounding at
+    // |w| > 1e5 a.) qa itself is rounded to ~1 ulp of |w|^2, as (|w| - a)(|w| + a) would be,
+    // without a square root on the prediction's path.
+    disc = qb * qb - qa * qc;
   } else {
     const Vec3 spread = p * rate + w * room;
     const Vec3 turn{p.y * w.z - p.z * w.y, p.z * w.x - p.x * w.z, p.x * w.y - p.y * w.x};  // p x w
