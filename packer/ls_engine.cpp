@@ -61,6 +61,15 @@ struct LsEngine::Swept {
   std::uint32_t untested = 0;  // see settle_bound
   PairQuery query;         // i at now, for the batch kernel
   CandidateBatch batch;    // candidates met and not yet tested, in search order
+  /// Makes i's own event (@p kind at @p t, with @p event_aux) the best when it is earlier
+  /// (strictly: of equal times the one offered first stays).
+  void offer(double t, EventKind event_kind, std::uint8_t event_aux) {
+    if (t < time) {
+      time = t;
+      kind = event_kind;
+      aux = event_aux;
+    }
+  }
   void bound() {
     if (time == kNever) {
       sphere_radius = kNever;
@@ -615,17 +624,9 @@ void LsEngine::predict(std::uint32_t i) {
     return;
   }
   const double transfer = transfer_event(i, aux);
-  if (transfer < best.time) {
-    best.time = transfer;
-    best.kind = EventKind::transfer;
-    best.aux = aux;
-  }
+  best.offer(transfer, EventKind::transfer, aux);
   const double wall = wall_events(i, body_[i].x, aux);
-  if (wall < best.time) {
-    best.time = wall;
-    best.kind = EventKind::wall;
-    best.aux = aux;
-  }
+  best.offer(wall, EventKind::wall, aux);
   best.bound();
   // Larger particles: the 27 neighbours of i's ancestor on each coarser level.
   const CellAddress& home = tree_.address(i);
@@ -665,18 +666,10 @@ void LsEngine::predict_from_list(std::uint32_t i, Swept& best) {
   // A particle that stays in its bounding sphere cannot collide before its escape, nor can its
   // candidates be trusted past theirs (see do_escape): the escape bounds the search as the
   // transfer does for the cells.
-  const double escape = escape_event(i);
-  if (escape < best.time) {
-    best.time = escape;
-    best.kind = EventKind::escape;
-  }
+  best.offer(escape_event(i), EventKind::escape, best.aux);
   std::uint8_t aux = 0;
   const double wall = wall_events(i, body_[i].x, aux);
-  if (wall < best.time) {
-    best.time = wall;
-    best.kind = EventKind::wall;
-    best.aux = aux;
-  }
+  best.offer(wall, EventKind::wall, aux);
   best.bound();
   if (list.overflowed) [[unlikely]] {
     // Entries are missing: the 27 cells around i's centre hold every overlapping sphere.
