@@ -53,6 +53,16 @@ TEST(LsCheckpoint, BytesRoundTrip) {
   EXPECT_THROW(deserialize_checkpoint(std::span(bytes).first(bytes.size() - 3)), IoError);
 }
 
+/// A run resumed from checkpoint @p k (@p c) ends with the uninterrupted run's pack, events and
+/// passes.
+void expect_resume_ends_as(const PackResult& whole, const PackOptions& o, const PackCheckpoint& c, std::size_t k) {
+  NullProgress progress;
+  const PackResult resumed = resume(o, c, progress);
+  EXPECT_TRUE(resumed.pack == whole.pack) << "from checkpoint " << k;
+  EXPECT_EQ(resumed.events, whole.events) << "from checkpoint " << k;
+  EXPECT_EQ(resumed.passes, whole.passes) << "from checkpoint " << k;
+}
+
 TEST(LsCheckpoint, ResumeIsBitIdenticalToTheUninterruptedRun) {
   PackOptions o = scene();
   std::vector<PackCheckpoint> taken;
@@ -62,11 +72,7 @@ TEST(LsCheckpoint, ResumeIsBitIdenticalToTheUninterruptedRun) {
   ASSERT_GE(taken.size(), 3u);
   o.on_checkpoint = nullptr;
   for (std::size_t k : {std::size_t{0}, taken.size() / 2, taken.size() - 1}) {
-    const PackCheckpoint c = deserialize_checkpoint(serialize_checkpoint(taken[k]));
-    const PackResult resumed = resume(o, c, progress);
-    EXPECT_TRUE(resumed.pack == whole.pack) << "from checkpoint " << k;
-    EXPECT_EQ(resumed.events, whole.events);
-    EXPECT_EQ(resumed.passes, whole.passes);
+    expect_resume_ends_as(whole, o, deserialize_checkpoint(serialize_checkpoint(taken[k])), k);
   }
 }
 
@@ -97,10 +103,7 @@ TEST(LsCheckpoint, ResumeIsBitIdenticalWithNeighbourLists) {
   ASSERT_GE(dense.size(), 2u);
   for (std::size_t k : {dense.front(), dense.back()}) {
     const PackCheckpoint c = deserialize_checkpoint(serialize_checkpoint(taken[k]));
-    const PackResult resumed = resume(o, c, progress);
-    EXPECT_TRUE(resumed.pack == whole.pack) << "from checkpoint " << k;
-    EXPECT_EQ(resumed.events, whole.events);
-    EXPECT_EQ(resumed.passes, whole.passes);
+    expect_resume_ends_as(whole, o, c, k);
     EXPECT_TRUE(LsEngine(model, c.growth_scale, c.positions, c.velocities).uses_neighbour_lists())
         << "the lists are on from checkpoint " << k;
   }
