@@ -212,6 +212,16 @@ void LsEngine::rebuild() {
       lists_on_ = true;
     }
   }
+  // Below kListsFromFraction, the growth scale at which the lists become due: step() rebuilds
+  // there rather than at the next scheduled resynchronisation, which can be 100 N events later
+  // (at N = 1e5 the lists started at phi ~0.47 that way, after ~5 M more events on the cells).
+  // Never below the next representable scales, so that a rebuild there whose fraction rounds
+  // below the threshold cannot repeat at every event.
+  lists_from_scale_ = kNever;
+  if (mu > 0 && !dense && one_size && n < NeighbourLists::kMaxParticles && cubes > 0) {
+    const double due = std::cbrt(kListsFromFraction * 3 * model_.domain.volume() / (4 * std::numbers::pi * cubes));
+    lists_from_scale_ = std::max(due, s * (1 + 1e-9));
+  }
   // The old tree goes first: building the new one beside it made the peak memory of a
   // polydisperse pack (16 cells per particle) two trees.
   tree_ = CellTree();
@@ -278,8 +288,8 @@ void LsEngine::resynchronise() {
 // ---- prediction ----------------------------------------------------------------------------
 
 double LsEngine::wall_events(std::uint32_t i, const Vec3& x, std::uint8_t& aux) const {
-  const double r = rate_[i] * growth_scale();
-  const double a = rate_[i];
+  const double a = body_[i].a;
+  const double r = a * growth_scale();
   const Vec3& v = body_[i].v;
   double best = kNever;
   for (int axis = cylinder_ ? 2 : 0; axis < 3; ++axis) {
@@ -339,7 +349,7 @@ double LsEngine::outgrow_event(std::uint32_t i) const {
   double fit = growth_fit(l);
   if (l == 0) fit = std::min(fit, largest_diameter_);
   // r_i = a_i s reaches fit/2 at s = fit / (2 a_i).
-  return std::max(fit / (2 * rate_[i]) - growth_scale(), 0.0);
+  return std::max(fit / (2 * body_[i].a) - growth_scale(), 0.0);
 }
 
 double LsEngine::cell_stay_time(std::uint32_t j) const {
@@ -605,8 +615,8 @@ void LsEngine::predict(std::uint32_t i) {
   Swept best;
   best.centre = body_[i].x;  // i has been advanced to now
   best.velocity = body_[i].v;
-  best.radius_now = rate_[i] * growth_scale();
-  best.rate = rate_[i];
+  best.radius_now = body_[i].a * growth_scale();
+  best.rate = body_[i].a;
   best.scale = growth_scale();
   best.speed = norm(body_[i].v);
   best.self = i;
@@ -709,6 +719,7 @@ LsEvent LsEngine::peek() const {
 }
 
 LsEvent LsEngine::step() {
+  if (growth_scale() >= lists_from_scale_) [[unlikely]] resynchronise();  // the lists are due
   const LsEvent e = peek();
   if (e.kind == EventKind::none) return e;
   now_ = std::max(now_, e.time);
@@ -757,18 +768,24 @@ LsEvent LsEngine::step() {
   const std::uint32_t next = queue_.top();
   __builtin_prefetch(&prediction_[next]);
   __builtin_prefetch(&body_[next]);
-  if (lists_on_) prefetch_list(next);
+  if (lists_on_) {
+    prefetch_list(next);
+    prefetch_candidates(next);
+    const Prediction& p = prediction_[next];
+    if (p.kind == EventKind::pair) prefetch_list(p.partner);
+  }
   return e;
 }
 
 void LsEngine::do_pair(std::uint32_t i, std::uint32_t j) {
+  if (lists_on_) prefetch_candidates(j);
   advance(i);
   advance(j);
   const Vec3 d = model_.domain.minimum_image(body_[j].x - body_[i].x);
   const double dist = norm(d);
   if (dist > 0) {
     kinetic_ -= kinetic_term(i) + kinetic_term(j);
-    collide_pair(d * (1 / dist), rate_[i], rate_[j], body_[i].v, body_[j].v);
+    collide_pair(d * (1 / dist), body_[i].a, body_[j].a, body_[i].v, body_[j].v);
     kinetic_ += kinetic_term(i) + kinetic_term(j);
   }
   ++prediction_[i].course;
@@ -787,7 +804,7 @@ void LsEngine::do_wall(std::uint32_t i, std::uint8_t aux) {
     normal[aux / 2] = (aux & 1) ? -1.0 : 1.0;
   }
   kinetic_ -= kinetic_term(i);
-  collide_wall(normal, rate_[i], body_[i].v);
+  collide_wall(normal, body_[i].a, body_[i].v);
   kinetic_ += kinetic_term(i);
   ++prediction_[i].course;
   predict(i);

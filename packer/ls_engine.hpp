@@ -229,12 +229,17 @@ class LsEngine {
     __builtin_prefetch(p);
     __builtin_prefetch(p + 64);
   }
+  /// Starts the loads of the states of @p i's list entries.
+  void prefetch_candidates(std::uint32_t i) const {
+    const NeighbourLists::List& list = lists_.list(i);
+    for (int k = 0; k < list.count; ++k) __builtin_prefetch(&body_[NeighbourLists::id_of(list.entries[k])]);
+  }
   void do_pair(std::uint32_t i, std::uint32_t j);
   void do_wall(std::uint32_t i, std::uint8_t aux);
   void do_transfer(std::uint32_t i, std::uint8_t aux);
   void do_outgrow(std::uint32_t i);
   double kinetic_term(std::uint32_t i) const {
-    const double a = rate_[i];
+    const double a = body_[i].a;
     return a * a * a * norm2(body_[i].v);
   }
 
@@ -249,6 +254,9 @@ class LsEngine {
   double origin_ = 0, now_ = 0;
   // The lazy state of one particle, in one cache line (see LsBody).
   using Body = LsBody;
+  // Growth rates a_i by internal index, for the rebuild. The per-event paths read body_[i].a,
+  // the same value in the line they hold already: a read of this array was a cache miss of its
+  // own (about 2 % of the run at N = 1e5, in the kinetic energy's bookkeeping alone).
   std::vector<double> rate_;
   template <class T>
   using Array = std::vector<T, HugePageAllocator<T>>;  // the arrays every event reads at random
@@ -271,6 +279,7 @@ class LsEngine {
   std::uint64_t escapes_ = 0, overflows_ = 0;
   mutable std::uint64_t predictions_ = 0, candidates_ = 0;
   bool lists_on_ = false;
+  double lists_from_scale_ = std::numeric_limits<double>::infinity();  // see rebuild()
   NeighbourLists lists_;
   Vec3 image_shift_[27];
   bool size_limit_ = false;

@@ -30,7 +30,7 @@ double LsEngine::list_margin(std::uint32_t i) const {
   // diameter wide (with kTopCellMargin to grow), so this is delta = mu d (Donev et al.) plus
   // the room left for growth: a margin of mu d alone made escapes 1.4 to 2 times as many
   // (N = 1e4: 4.4 M instead of 2.1 M from the start, 9.2 s instead of 5.1 s CPU).
-  const double r = rate_[i] * growth_scale();
+  const double r = body_[i].a * growth_scale();
   return std::max(0.5 * tree_.level(0).fit - r, 0.0);
 }
 
@@ -43,8 +43,8 @@ bool LsEngine::bounding_spheres_overlap(std::uint32_t i, std::uint32_t j, const 
 
 double LsEngine::escape_event(std::uint32_t i) const {
   const NeighbourLists::List& b = lists_.list(i);
-  const double r = rate_[i] * (origin_ + body_[i].t);
-  return sphere_escape_time(body_[i].x - b.centre, body_[i].v, b.radius - r, rate_[i]);
+  const double r = body_[i].a * (origin_ + body_[i].t);
+  return sphere_escape_time(body_[i].x - b.centre, body_[i].v, b.radius - r, body_[i].a);
 }
 
 void LsEngine::build_lists() {
@@ -112,7 +112,7 @@ void LsEngine::do_escape(std::uint32_t i) {
   // the box), and indexed in the cell of its centre.
   body_[i].x = model_.domain.wrap(body_[i].x);
   tree_.move(i, tree_.locate(0, body_[i].x));
-  lists_.set_sphere(i, body_[i].x, rate_[i] * growth_scale() + list_margin(i));
+  lists_.set_sphere(i, body_[i].x, body_[i].a * growth_scale() + list_margin(i));
   link(i);
   predict(i);
 }

@@ -96,8 +96,8 @@ INSTANTIATE_TEST_SUITE_P(Fast, LsNeighbourLists,
                          testing::Values(Box::periodic, Box::rigid, Box::cylinder_periodic, Box::cylinder_rigid),
                          [](const testing::TestParamInfo<Box>& p) { return test::box_name(p.param); });
 
-// Below phi 0.45 the cells are searched (spheres there would be left after short flights); the
-// first rebuild at or above it switches to the lists.
+// Below phi 0.45 the cells are searched (spheres there would be left after short flights); a
+// rebuild at or above it switches to the lists.
 TEST(LsNeighbourLists, FromTheRebuildWhereTheSpheresSizeTheCells) {
   const std::size_t n = 200;
   PackOptions o = test::make_options(Box::periodic, test::monodisperse(n), 0.45);
@@ -120,6 +120,36 @@ TEST(LsNeighbourLists, FromTheRebuildWhereTheSpheresSizeTheCells) {
   EXPECT_LT(before, 0.45);
   EXPECT_GE(fraction(), 0.45);
   EXPECT_LT(fraction(), 0.50);
+}
+
+// Nor does the switch wait for a rebuild that happens to come: the first event that starts at or
+// past phi 0.45 rebuilds the engine with lists (a run of 1e5 particles otherwise searched the
+// cells up to phi 0.495, its next scheduled resynchronisation, where lists are ~1.4 times faster).
+TEST(LsNeighbourLists, SwitchOnAtTheFirstEventPastTheFraction) {
+  const std::size_t n = 200;
+  PackOptions o = test::make_options(Box::periodic, test::monodisperse(n), 0.45);
+  o.initial_temperature = 100.0;
+  const LsModel model = make_model(o);
+  const PackCheckpoint start = make_initial_state(o, model);
+  LsEngine engine(model, start.growth_scale, start.positions, start.velocities);
+  const auto fraction = [&] {
+    const double r = engine.rate(0) * engine.growth_scale();
+    return static_cast<double>(n) * 4.0 / 3.0 * std::numbers::pi * r * r * r / o.domain.volume();
+  };
+  // The fraction at the start of the step before the last one, and at the start of the last one.
+  double two_back = 0, one_back = fraction();
+  std::size_t steps = 0;
+  while (!engine.uses_neighbour_lists() && steps < 20'000'000) {
+    two_back = one_back;
+    one_back = fraction();
+    engine.step();
+    ++steps;
+  }
+  ASSERT_TRUE(engine.uses_neighbour_lists()) << "no switch in " << steps << " events";
+  // The step that switched began past the fraction, and the one before it did not (to rounding:
+  // the engine compares growth scales, this test fractions).
+  EXPECT_GE(one_back, 0.45 * (1 - 1e-12));
+  EXPECT_LT(two_back, 0.45 * (1 + 1e-12));
 }
 
 // Lists off (margin 0) and multi-level trees search the cells.
