@@ -57,6 +57,10 @@ struct LsEngine::Swept {
   double radius_now = 0, rate = 0, speed = 0, scale = 0;
   Vec3 sphere_centre;
   double sphere_radius = kNever;
+  // The earliest pair among the candidates tested (relative to now; it is the best event when
+  // earlier than i's own events), and its partner.
+  double pair_time = kNever;
+  std::uint32_t pair_partner = 0;
   std::uint32_t self = 0;  // i
   std::uint32_t untested = 0;  // see settle_bound
   PairQuery query;         // i at now, for the batch kernel
@@ -271,6 +275,13 @@ void LsEngine::rebuild() {
   now_ = 0;
   queue_.reset(n);
   if (lists_on_) build_lists();
+  // A search after a transfer may read only the layer that came into reach when every candidate
+  // the last search met was tested exactly (one level: no subtree was ruled out by a bound), and
+  // no periodic axis is so short that the 27 cells hold one cell through several images.
+  layer_searches_ = !lists_on_ && tree_.levels() == 1;
+  for (int a = 0; a < 3; ++a) {
+    if (periodic_[a] && tree_.level(0).cells[a] < 3) layer_searches_ = false;
+  }
   for (std::uint32_t i = 0; i < n; ++i) predict(i);
 }
 
@@ -462,7 +473,10 @@ void LsEngine::test_batch(Swept& best, std::uint32_t keep) const {
   if (split > 0) contact_times(body_.data(), best.self, b, best.query, times);
   // In search order, strictly earlier only: the first of equal times wins, as one at a time.
   // Selects, not branches: which candidate improves on the best is unpredictable.
-  double earliest = best.time;
+  // The earliest pair is tracked apart from the best event (which may be i's own, earlier), for
+  // the search after i's next transfer (predict_after_transfer). The best event is the pair when
+  // the pair is strictly earlier, as if own events and candidates had been compared in turn.
+  double earliest = best.pair_time;
   int first = -1;
   std::uint64_t tested = 0;
   for (int k = 0; k < split; ++k) {
@@ -473,11 +487,15 @@ void LsEngine::test_batch(Swept& best, std::uint32_t keep) const {
   }
   candidates_ += tested;
   if (first >= 0) {
-    best.time = earliest;
-    best.partner = b.id[first];
-    best.kind = EventKind::pair;
-    best.bound();
-    __builtin_prefetch(&prediction_[best.partner]);  // its course is recorded with the prediction
+    best.pair_time = earliest;
+    best.pair_partner = b.id[first];
+    __builtin_prefetch(&prediction_[best.pair_partner]);  // its course is recorded with the prediction
+    if (earliest < best.time) {
+      best.time = earliest;
+      best.partner = b.id[first];
+      best.kind = EventKind::pair;
+      best.bound();
+    }
   }
   for (int k = 0; k < tail; ++k) {
     b.id[k] = tail_id[k];
@@ -515,7 +533,8 @@ void LsEngine::scan_cell(std::uint32_t i, const CellAddress& c, const Vec3& shif
   }
 }
 
-void LsEngine::scan_neighbourhood(std::uint32_t i, const CellAddress& c, bool descend, Swept& best) const {
+void LsEngine::scan_neighbourhood(std::uint32_t i, const CellAddress& c, bool descend, Swept& best, int layer_axis,
+                                  int layer_offset) const {
   // The 27 cells around c (fewer next to rigid walls; a cell seen through several periodic images
   // once per image), as CellTree::for_each_neighbour_cell enumerates them, with the per-axis parts
   // of their flat indices computed once: this loop runs for every prediction.
@@ -531,6 +550,7 @@ void LsEngine::scan_neighbourhood(std::uint32_t i, const CellAddress& c, bool de
     const std::size_t stride = a == 0 ? 1 : a == 1 ? static_cast<std::size_t>(lv.cells[0])
                                                    : static_cast<std::size_t>(lv.cells[0]) * lv.cells[1];
     for (int o : {0, -1, 1}) {
+      if (a == layer_axis && o != layer_offset) continue;
       int k = c.index[a] + o;
       double image = 0;
       if (k < 0 || k >= n) {
@@ -611,8 +631,7 @@ void LsEngine::scan_neighbourhood(std::uint32_t i, const CellAddress& c, bool de
   }
 }
 
-void LsEngine::predict(std::uint32_t i) {
-  Swept best;
+void LsEngine::begin_search(std::uint32_t i, Swept& best) const {
   best.centre = body_[i].x;  // i has been advanced to now
   best.velocity = body_[i].v;
   best.radius_now = body_[i].a * growth_scale();
@@ -621,6 +640,11 @@ void LsEngine::predict(std::uint32_t i) {
   best.speed = norm(body_[i].v);
   best.self = i;
   best.query = PairQuery{best.centre, best.velocity, best.rate, best.scale, now_};
+}
+
+void LsEngine::predict(std::uint32_t i) {
+  Swept best;
+  begin_search(i, best);
   // Own events first: they bound the search. A particle cannot collide after it leaves its cell
   // without predicting afresh there, and the search relies on that twice: subtrees are ruled
   // out by the cells' boxes, and a candidate j is only trusted to stay in its cell until j's own
@@ -652,13 +676,45 @@ void LsEngine::predict(std::uint32_t i) {
   record_prediction(i, best);
 }
 
+void LsEngine::predict_after_transfer(std::uint32_t i, int axis, int step) {
+  const Prediction& p = prediction_[i];
+  const bool kept = p.pair_time == kNever || prediction_[p.partner].course == p.partner_course;
+  if (!layer_searches_ || !kept) {
+    predict(i);
+    return;
+  }
+  Swept best;
+  begin_search(i, best);
+  ++predictions_;
+  ++layer_searches_done_;
+  std::uint8_t aux = 0;
+  best.time = outgrow_event(i);
+  best.kind = EventKind::outgrow;
+  const double transfer = transfer_event(i, aux);  // (aux is read after each call, not before)
+  best.offer(transfer, EventKind::transfer, aux);
+  const double wall = wall_events(i, body_[i].x, aux);
+  best.offer(wall, EventKind::wall, aux);
+  best.pair_time = p.pair_time - now_;
+  best.pair_partner = p.partner;
+  if (best.pair_time < best.time) {
+    best.time = best.pair_time;
+    best.partner = p.partner;
+    best.kind = EventKind::pair;
+  }
+  best.bound();
+  scan_neighbourhood(i, tree_.address(i), false, best, axis, step);
+  test_batch(best, 0);
+  record_prediction(i, best);
+}
+
 void LsEngine::record_prediction(std::uint32_t i, const Swept& best) {
   Prediction& p = prediction_[i];
   p.kind = best.kind;
   p.aux = best.aux;
-  if (best.kind == EventKind::pair) {
-    p.partner = best.partner;
-    p.partner_course = prediction_[best.partner].course;
+  p.pair_time = now_ + best.pair_time;
+  if (best.pair_time != kNever) {
+    p.partner = best.pair_partner;
+    p.partner_course = prediction_[best.pair_partner].course;
   }
   queue_.update(i, now_ + best.time);
 }
@@ -825,7 +881,7 @@ void LsEngine::do_transfer(std::uint32_t i, std::uint8_t aux) {
     body_[i].x[axis] += edges_[axis];
   }
   tree_.move(i, c);
-  predict(i);
+  predict_after_transfer(i, axis, (aux & 1) ? 1 : -1);
 }
 
 void LsEngine::do_outgrow(std::uint32_t i) {

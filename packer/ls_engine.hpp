@@ -113,6 +113,8 @@ class LsEngine {
   /// Pair events processed by this engine whose partner had changed course since they were
   /// predicted (they move no particle: the particle searches afresh).
   std::uint64_t invalid_events() const { return invalid_events_; }
+  /// Searches after a transfer that read only the layer of cells that came into reach.
+  std::uint64_t layer_searches() const { return layer_searches_done_; }
   /// The queue key of internal particle @p i: the time of its predicted event, a lower bound on
   /// its next event (relative to the last resynchronisation; for tests).
   double predicted_time(std::uint32_t i) const { return queue_.time(i); }
@@ -177,7 +179,16 @@ class LsEngine {
   /// The factor in [1, 2) by which to enlarge the top cells so that the levels fit the pack's
   /// size classes best (see the .cpp), at growth scale @p s.
   double best_top_cell_stretch(const CellTree::Layout& layout, double s) const;
+  /// Fills @p best with i's state now (position, velocity, radius, rate, scale) for a search.
+  void begin_search(std::uint32_t i, Swept& best) const;
   void predict(std::uint32_t i);
+  /// predict() after i has moved into the next cell along @p axis (@p step = +1 or -1) of a
+  /// one-level tree searched by cells: only the layer of 9 cells that has just come into reach
+  /// is searched, besides the earliest pair of i's searches since its last full one, which
+  /// still holds when that partner has kept its course. (Every other pair with a neighbour of
+  /// unchanged course is no earlier, and one whose neighbour changed course was predicted by that
+  /// neighbour.) Falls back to predict() when the stored pair has lapsed.
+  void predict_after_transfer(std::uint32_t i, int axis, int step);
   /// predict() for neighbour lists: own events, then the candidates of i's list (or of the 27
   /// cells around its sphere's centre when the list overflowed). @p best holds the outgrow event.
   void predict_from_list(std::uint32_t i, Swept& best);
@@ -190,8 +201,10 @@ class LsEngine {
   Vec3 position_at(std::uint32_t j, double t) const { return body_[j].x + body_[j].v * (t - body_[j].t); }
   void scan_cell(std::uint32_t i, const CellAddress& c, const Vec3& shift, bool descend, Swept& best) const;
   /// Scans the 27 neighbours of @p c on its level (their own lists; with @p descend their
-  /// subtrees too) for i's next collision.
-  void scan_neighbourhood(std::uint32_t i, const CellAddress& c, bool descend, Swept& best) const;
+  /// subtrees too) for i's next collision; with @p layer_axis >= 0 only the 9 whose index on that
+  /// axis is c's plus @p layer_offset.
+  void scan_neighbourhood(std::uint32_t i, const CellAddress& c, bool descend, Swept& best, int layer_axis = -1,
+                          int layer_offset = 0) const;
   /// Adds candidate @p j (seen through image @p shift) to the search's batch, testing the batch
   /// first when it is full.
   void add_candidate(std::uint32_t j, const Vec3& shift, Swept& best) const;
@@ -266,10 +279,13 @@ class LsEngine {
   // course changes, together: reading an event and checking its partner touch one line each.
   struct Prediction {
     std::uint32_t course = 0;          // changes of velocity since the last resynchronisation
-    std::uint32_t partner = 0;         // pair events: the partner
-    std::uint32_t partner_course = 0;  // pair events: the partner's course when predicted
+    std::uint32_t partner = 0;         // the partner of pair_time (of the event, for pair events)
+    std::uint32_t partner_course = 0;  // the partner's course when predicted
     EventKind kind = EventKind::none;
     std::uint8_t aux = 0;              // as LsEvent::aux
+    // The earliest pair event among all the candidates of i's searches since its last full one
+    // (an own event may come first), on the clock: what a search after a transfer starts from.
+    double pair_time = std::numeric_limits<double>::infinity();
   };
   Array<Prediction> prediction_;
   EventQueue queue_;
@@ -279,6 +295,10 @@ class LsEngine {
   std::uint64_t escapes_ = 0, overflows_ = 0;
   mutable std::uint64_t predictions_ = 0, candidates_ = 0;
   bool lists_on_ = false;
+  // Searches after a transfer read only the layer of cells that came into reach (a one-level
+  // tree searched by cells, at least 3 cells on every periodic axis; see rebuild()).
+  bool layer_searches_ = false;
+  std::uint64_t layer_searches_done_ = 0;
   double lists_from_scale_ = std::numeric_limits<double>::infinity();  // see rebuild()
   NeighbourLists lists_;
   Vec3 image_shift_[27];

@@ -18,11 +18,12 @@ struct OracleCase {
   Box box;
   bool polydisperse;
   std::size_t events;
+  bool cells = false;  ///< one size searched by the cells throughout (neighbour lists off)
 };
 
 inline std::string case_name(const testing::TestParamInfo<OracleCase>& info) {
   return box_name(info.param.box) + (info.param.polydisperse ? "Ratio10" : "Mono") +
-         std::to_string(info.param.events);
+         (info.param.cells ? "Cells" : "") + std::to_string(info.param.events);
 }
 
 /// Steps the engine and checks every binary or wall collision against the brute force.
@@ -33,6 +34,7 @@ inline void run_oracle(const OracleCase& c, std::size_t n, double initial_temper
       c.polydisperse ? bidisperse(n / 10, n - n / 10, 10.0) : monodisperse(n);
   PackOptions o = make_options(c.box, d, c.polydisperse ? 0.2 : 0.45);
   o.initial_temperature = initial_temperature;
+  if (c.cells) o.neighbour_list_margin = 0;
   LsModel model = make_model(o);
   model.neighbour_lists_from_start = lists_from_start;
   const PackCheckpoint start = make_initial_state(o, model);
@@ -40,9 +42,11 @@ inline void run_oracle(const OracleCase& c, std::size_t n, double initial_temper
   // Warm up unchecked until the pack is dense enough for collisions to dominate.
   while (engine.collisions() < 3 * n && !engine.size_limit_reached()) engine.step();
   // One-level trees predict from neighbour lists, deeper ones search the cells.
+  const bool lists = !c.polydisperse && !c.cells;
   if (lists_from_start) {
-    EXPECT_EQ(engine.uses_neighbour_lists(), !c.polydisperse);
+    EXPECT_EQ(engine.uses_neighbour_lists(), lists);
   }
+  const std::uint64_t layer_searches = engine.layer_searches();
   std::size_t checked = 0;
   for (std::size_t k = 0; k < c.events && !engine.size_limit_reached(); ++k) {
     const LsEvent next = engine.peek();
@@ -73,7 +77,11 @@ inline void run_oracle(const OracleCase& c, std::size_t n, double initial_temper
     if (k % 2500 == 2499) engine.resynchronise();  // the rebuilt tree must agree too
   }
   EXPECT_GT(checked, c.events / 20);
-  EXPECT_EQ(engine.uses_neighbour_lists(), !c.polydisperse);
+  EXPECT_EQ(engine.uses_neighbour_lists(), lists);
+  // One size on the cells: the searches after transfers that read one layer were checked too.
+  if (c.cells) {
+    EXPECT_GT(engine.layer_searches(), layer_searches + c.events / 50) << "from " << layer_searches;
+  }
 }
 
 }  // namespace packforge::test
