@@ -648,7 +648,8 @@ void LsEngine::predict(std::uint32_t i) {
   // Own events first: they bound the search. A particle cannot collide after it leaves its cell
   // without predicting afresh there, and the search relies on that twice: subtrees are ruled
   // out by the cells' boxes, and a candidate j is only trusted to stay in its cell until j's own
-  // transfer (when j searches afresh).
+  // transfer (when j searches afresh, or, on a one-level tree, searches the cells that came into
+  // its reach: see predict_after_transfer).
   ++predictions_;
   std::uint8_t aux = 0;
   best.time = outgrow_event(i);
