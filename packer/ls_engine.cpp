@@ -651,17 +651,13 @@ void LsEngine::predict(std::uint32_t i) {
   // transfer (when j searches afresh, or, on a one-level tree, searches the cells that came into
   // its reach: see predict_after_transfer).
   ++predictions_;
-  std::uint8_t aux = 0;
   best.time = outgrow_event(i);
   best.kind = EventKind::outgrow;
   if (lists_on_) {
     predict_from_list(i, best);
     return;
   }
-  const double transfer = transfer_event(i, aux);
-  best.offer(transfer, EventKind::transfer, aux);
-  const double wall = wall_events(i, body_[i].x, aux);
-  best.offer(wall, EventKind::wall, aux);
+  offer_cell_events(i, best);
   best.bound();
   // Larger particles: the 27 neighbours of i's ancestor on each coarser level.
   const CellAddress& home = tree_.address(i);
@@ -677,6 +673,14 @@ void LsEngine::predict(std::uint32_t i) {
   record_prediction(i, best);
 }
 
+void LsEngine::offer_cell_events(std::uint32_t i, Swept& best) const {
+  std::uint8_t aux = 0;
+  const double transfer = transfer_event(i, aux);  // (aux is read after each call, not before)
+  best.offer(transfer, EventKind::transfer, aux);
+  const double wall = wall_events(i, body_[i].x, aux);
+  best.offer(wall, EventKind::wall, aux);
+}
+
 void LsEngine::predict_after_transfer(std::uint32_t i, int axis, int step) {
   const Prediction& p = prediction_[i];
   const bool kept = p.pair_time == kNever || prediction_[p.partner].course == p.partner_course;
@@ -688,13 +692,9 @@ void LsEngine::predict_after_transfer(std::uint32_t i, int axis, int step) {
   begin_search(i, best);
   ++predictions_;
   ++layer_searches_done_;
-  std::uint8_t aux = 0;
   best.time = outgrow_event(i);
   best.kind = EventKind::outgrow;
-  const double transfer = transfer_event(i, aux);  // (aux is read after each call, not before)
-  best.offer(transfer, EventKind::transfer, aux);
-  const double wall = wall_events(i, body_[i].x, aux);
-  best.offer(wall, EventKind::wall, aux);
+  offer_cell_events(i, best);
   best.pair_time = p.pair_time - now_;
   best.pair_partner = p.partner;
   if (best.pair_time < best.time) {

@@ -182,6 +182,8 @@ class LsEngine {
   /// Fills @p best with i's state now (position, velocity, radius, rate, scale) for a search.
   void begin_search(std::uint32_t i, Swept& best) const;
   void predict(std::uint32_t i);
+  /// Offers i's next transfer and wall events to @p best (the own events of a cell search).
+  void offer_cell_events(std::uint32_t i, Swept& best) const;
   /// predict() after i has moved into the next cell along @p axis (@p step = +1 or -1) of a
   /// one-level tree searched by cells: only the layer of 9 cells that has just come into reach
   /// is searched, besides the earliest pair of i's searches since its last full one, which

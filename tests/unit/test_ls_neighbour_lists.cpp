@@ -96,19 +96,31 @@ INSTANTIATE_TEST_SUITE_P(Fast, LsNeighbourLists,
                          testing::Values(Box::periodic, Box::rigid, Box::cylinder_periodic, Box::cylinder_rigid),
                          [](const testing::TestParamInfo<Box>& p) { return test::box_name(p.param); });
 
+/// 200 spheres of one size in a periodic box at their start (T0 = 100), far below phi 0.45.
+struct FreshPack {
+  static constexpr std::size_t n = 200;
+  PackOptions options = temperate(test::make_options(Box::periodic, test::monodisperse(n), 0.45));
+  LsModel model = make_model(options);
+  PackCheckpoint start = make_initial_state(options, model);
+  LsEngine engine{model, start.growth_scale, start.positions, start.velocities};
+  static PackOptions temperate(PackOptions o) {
+    o.initial_temperature = 100.0;
+    return o;
+  }
+  /// The packing fraction now.
+  double fraction() const {
+    const double r = engine.rate(0) * engine.growth_scale();
+    return static_cast<double>(n) * 4.0 / 3.0 * std::numbers::pi * r * r * r / options.domain.volume();
+  }
+};
+
 // Below phi 0.45 the cells are searched (spheres there would be left after short flights); a
 // rebuild at or above it switches to the lists.
 TEST(LsNeighbourLists, FromTheRebuildWhereTheSpheresSizeTheCells) {
-  const std::size_t n = 200;
-  PackOptions o = test::make_options(Box::periodic, test::monodisperse(n), 0.45);
-  o.initial_temperature = 100.0;
-  const LsModel model = make_model(o);
-  const PackCheckpoint start = make_initial_state(o, model);
-  LsEngine engine(model, start.growth_scale, start.positions, start.velocities);
-  const auto fraction = [&] {
-    const double r = engine.rate(0) * engine.growth_scale();
-    return static_cast<double>(n) * 4.0 / 3.0 * std::numbers::pi * r * r * r / o.domain.volume();
-  };
+  FreshPack pack;
+  LsEngine& engine = pack.engine;
+  const std::size_t n = FreshPack::n;
+  const auto fraction = [&] { return pack.fraction(); };
   EXPECT_FALSE(engine.uses_neighbour_lists());
   double before = 0;
   for (int round = 0; round < 2000 && !engine.uses_neighbour_lists(); ++round) {
@@ -126,16 +138,9 @@ TEST(LsNeighbourLists, FromTheRebuildWhereTheSpheresSizeTheCells) {
 // past phi 0.45 rebuilds the engine with lists (a run of 1e5 particles otherwise searched the
 // cells up to phi 0.495, its next scheduled resynchronisation, where lists are ~1.4 times faster).
 TEST(LsNeighbourLists, SwitchOnAtTheFirstEventPastTheFraction) {
-  const std::size_t n = 200;
-  PackOptions o = test::make_options(Box::periodic, test::monodisperse(n), 0.45);
-  o.initial_temperature = 100.0;
-  const LsModel model = make_model(o);
-  const PackCheckpoint start = make_initial_state(o, model);
-  LsEngine engine(model, start.growth_scale, start.positions, start.velocities);
-  const auto fraction = [&] {
-    const double r = engine.rate(0) * engine.growth_scale();
-    return static_cast<double>(n) * 4.0 / 3.0 * std::numbers::pi * r * r * r / o.domain.volume();
-  };
+  FreshPack pack;
+  LsEngine& engine = pack.engine;
+  const auto fraction = [&] { return pack.fraction(); };
   // The fraction at the start of the step before the last one, and at the start of the last one.
   double two_back = 0, one_back = fraction();
   std::size_t steps = 0;
