@@ -776,7 +776,6 @@ LsEvent LsEngine::peek() const {
 }
 
 LsEvent LsEngine::step() {
-  if (growth_scale() >= lists_from_scale_) [[unlikely]] resynchronise();  // the lists are due
   const LsEvent e = peek();
   if (e.kind == EventKind::none) return e;
   now_ = std::max(now_, e.time);
@@ -821,6 +820,11 @@ LsEvent LsEngine::step() {
     case EventKind::none: break;
   }
   if (e.is_collision()) ++collisions_;
+  // The lists are due: the rebuild comes now, at the end of the event that passed the fraction,
+  // so that the next peek() shows the event the next step takes (a driver decides on it: a
+  // target fraction; a rebuild at the start of the next step dropped invalid and transfer
+  // events and went on to a later one).
+  if (growth_scale() >= lists_from_scale_) [[unlikely]] resynchronise();
   // The next event's particle: peek reads its prediction, the event its state.
   const std::uint32_t next = queue_.top();
   __builtin_prefetch(&prediction_[next]);

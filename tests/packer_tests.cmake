@@ -31,3 +31,6 @@ packforge_test(test_ls_neighbour_lists_jamming
   SOURCES unit/test_ls_neighbour_lists_jamming.cpp
   LIBS packforge::packer
   LABELS slow)
+packforge_test(test_ls_layer_search
+  SOURCES unit/test_ls_layer_search.cpp
+  LIBS packforge::packer)

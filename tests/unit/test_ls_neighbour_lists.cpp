@@ -134,27 +134,26 @@ TEST(LsNeighbourLists, FromTheRebuildWhereTheSpheresSizeTheCells) {
   EXPECT_LT(fraction(), 0.50);
 }
 
-// Nor does the switch wait for a rebuild that happens to come: the first event that starts at or
+// Nor does the switch wait for a rebuild that happens to come: the first event that ends at or
 // past phi 0.45 rebuilds the engine with lists (a run of 1e5 particles otherwise searched the
 // cells up to phi 0.495, its next scheduled resynchronisation, where lists are ~1.4 times faster).
 TEST(LsNeighbourLists, SwitchOnAtTheFirstEventPastTheFraction) {
   FreshPack pack;
   LsEngine& engine = pack.engine;
   const auto fraction = [&] { return pack.fraction(); };
-  // The fraction at the start of the step before the last one, and at the start of the last one.
-  double two_back = 0, one_back = fraction();
+  // The fraction at the start of the last step.
+  double before = fraction();
   std::size_t steps = 0;
   while (!engine.uses_neighbour_lists() && steps < 20'000'000) {
-    two_back = one_back;
-    one_back = fraction();
+    before = fraction();
     engine.step();
     ++steps;
   }
   ASSERT_TRUE(engine.uses_neighbour_lists()) << "no switch in " << steps << " events";
-  // The step that switched began past the fraction, and the one before it did not (to rounding:
-  // the engine compares growth scales, this test fractions).
-  EXPECT_GE(one_back, 0.45 * (1 - 1e-12));
-  EXPECT_LT(two_back, 0.45 * (1 + 1e-12));
+  // The step that switched ended past the fraction and began before it (to rounding: the
+  // engine compares growth scales, this test fractions).
+  EXPECT_GE(fraction(), 0.45 * (1 - 1e-12));
+  EXPECT_LT(before, 0.45 * (1 + 1e-12));
 }
 
 // Lists off (margin 0) and multi-level trees search the cells.
