@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 #include <optional>
+#include <vector>
 
 #include "test_ls_scenes.hpp"
 #include "packer/errors.hpp"
@@ -78,8 +79,12 @@ TEST(LsCheckpoint, ResumeIsBitIdenticalToTheUninterruptedRun) {
 
 // The same for a monodisperse pack, whose dense phase predicts from neighbour lists: the lists
 // are built from scratch at every rebuild, so a resumed run has the uninterrupted one's lists.
-TEST(LsCheckpoint, ResumeIsBitIdenticalWithNeighbourLists) {
-  PackOptions o = test::make_options(Box::periodic, test::monodisperse(300), 0.5);
+// Also from its cell phase (below phi 0.45: searches after transfers read one layer of cells,
+// then the switch to the lists), in three domain kinds.
+class LsCheckpointOneSize : public testing::TestWithParam<Box> {};
+
+TEST_P(LsCheckpointOneSize, ResumeIsBitIdenticalFromTheCellsAndTheLists) {
+  PackOptions o = test::make_options(GetParam(), test::monodisperse(300), 0.5);
   o.initial_temperature = 10;
   o.jamming_epsilon = 1e-4;
   o.resync_interval = 5000;
@@ -96,18 +101,32 @@ TEST(LsCheckpoint, ResumeIsBitIdenticalWithNeighbourLists) {
     for (double a : model.rates) sum += 4.0 / 3.0 * std::numbers::pi * std::pow(a * c.growth_scale, 3);
     return sum / o.domain.volume();
   };
-  std::vector<std::size_t> dense;
+  std::vector<std::size_t> dense, cells;
   for (std::size_t k = 0; k < taken.size(); ++k) {
     if (fraction(taken[k]) >= 0.5) dense.push_back(k);
+    if (fraction(taken[k]) < 0.45) cells.push_back(k);
   }
-  ASSERT_GE(dense.size(), 2u);
-  for (std::size_t k : {dense.front(), dense.back()}) {
+  // The walled packs of 300 jam below phi 0.5: only the periodic one has dense checkpoints.
+  if (GetParam() == Box::periodic) {
+    ASSERT_GE(dense.size(), 2u);
+  }
+  ASSERT_GE(cells.size(), 1u);
+  for (std::size_t k : dense.empty() ? std::vector<std::size_t>{} : std::vector<std::size_t>{dense.front(), dense.back()}) {
     const PackCheckpoint c = deserialize_checkpoint(serialize_checkpoint(taken[k]));
     expect_resume_ends_as(whole, o, c, k);
     EXPECT_TRUE(LsEngine(model, c.growth_scale, c.positions, c.velocities).uses_neighbour_lists())
         << "the lists are on from checkpoint " << k;
   }
+  for (std::size_t k : {cells.front(), cells[cells.size() / 2], cells.back()}) {
+    const PackCheckpoint c = deserialize_checkpoint(serialize_checkpoint(taken[k]));
+    expect_resume_ends_as(whole, o, c, k);
+    EXPECT_FALSE(LsEngine(model, c.growth_scale, c.positions, c.velocities).uses_neighbour_lists())
+        << "the cells are searched from checkpoint " << k;
+  }
 }
+
+INSTANTIATE_TEST_SUITE_P(Fast, LsCheckpointOneSize, testing::Values(Box::periodic, Box::rigid, Box::cylinder_periodic),
+                         [](const testing::TestParamInfo<Box>& p) { return test::box_name(p.param); });
 
 std::uint64_t fnv1a(const std::vector<std::uint8_t>& bytes) {
   std::uint64_t h = 0xcbf29ce484222325ULL;

@@ -2,7 +2,7 @@
 /// @file The search after a transfer that reads one layer of cells (one-level trees searched by
 /// cells), checked against the brute force and the queue-bound invariant; and the prompt switch
 /// to neighbour lists at phi 0.45: every collision across it, a target fraction just past it,
-/// and bit-identical resumes from checkpoints of the cell phase. (From the session-10 review.)
+/// (From the session-10 review; its resumes from the cell phase are in test_ls_checkpoint.cpp.)
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -50,6 +50,27 @@ std::size_t check(LsEngine& engine, std::size_t events, const char* what) {
   return checked;
 }
 
+/// @p n spheres (one size, or two halves of size ratio @p ratio) at their start (T0 = @p t0),
+/// searched by the cells alone (neighbour lists off).
+struct CellsPack {
+  PackOptions options;
+  LsModel model;
+  PackCheckpoint start;
+  LsEngine engine;
+  CellsPack(Box box, std::size_t n, double ratio, double t0)
+      : options(cells_options(box, n, ratio, t0)),
+        model(make_model(options)),
+        start(make_initial_state(options, model)),
+        engine(model, start.growth_scale, start.positions, start.velocities) {}
+  static PackOptions cells_options(Box box, std::size_t n, double ratio, double t0) {
+    const std::vector<double> d = ratio == 1 ? test::monodisperse(n) : test::bidisperse(n / 2, n - n / 2, ratio);
+    PackOptions o = test::make_options(box, d, 0.45);
+    o.initial_temperature = t0;
+    o.neighbour_list_margin = 0;
+    return o;
+  }
+};
+
 // The cells alone (mu = 0) on small periodic boxes down to 3 cells an axis, rigid boxes and
 // cylinders, one size and two sizes below 2:1, from the warm-up on.
 struct CellsCase {
@@ -63,13 +84,9 @@ class LsLayerSearch : public testing::TestWithParam<CellsCase> {};
 
 TEST_P(LsLayerSearch, EveryCollisionAgreesWithTheBruteForce) {
   const CellsCase c = GetParam();
-  const std::vector<double> d = c.ratio == 1 ? test::monodisperse(c.n) : test::bidisperse(c.n / 2, c.n - c.n / 2, c.ratio);
-  PackOptions o = test::make_options(c.box, d, 0.45);
-  o.initial_temperature = c.t0;
-  o.neighbour_list_margin = 0;
-  const LsModel model = make_model(o);
-  const PackCheckpoint start = make_initial_state(o, model);
-  LsEngine engine(model, start.growth_scale, start.positions, start.velocities);
+  CellsPack pack(c.box, c.n, c.ratio, c.t0);
+  const LsModel& model = pack.model;
+  LsEngine& engine = pack.engine;
   while (engine.collisions() < 2 * c.n && !engine.size_limit_reached()) engine.step();
   std::size_t checked = 0;
   for (int round = 0; round < 4 && !engine.size_limit_reached() && !testing::Test::HasFailure(); ++round) {
@@ -123,38 +140,6 @@ TEST_P(LsSwitch, StepProcessesWhatPeekShowed) {
 
 INSTANTIATE_TEST_SUITE_P(Fast, LsSwitch, testing::Range(1, 13));
 
-// Resumed from checkpoints of the cell phase of one size (layer searches, then the prompt
-// switch), the run ends bit-identically.
-class LsCellPhaseResume : public testing::TestWithParam<Box> {};
-
-TEST_P(LsCellPhaseResume, FromTheCellPhaseBitIdentical) {
-  PackOptions o = test::make_options(GetParam(), test::monodisperse(300), 0.5);
-  o.initial_temperature = 10;
-  o.jamming_epsilon = 1e-4;
-  o.resync_interval = 5000;
-  o.checkpoint_interval_seconds = 0;
-  std::vector<PackCheckpoint> taken;
-  o.on_checkpoint = [&](const PackCheckpoint& c) { taken.push_back(c); };
-  NullProgress progress;
-  const PackResult whole = pack(o, progress);
-  o.on_checkpoint = nullptr;
-  const LsModel model = make_model(o);
-  std::vector<std::size_t> cells;
-  for (std::size_t k = 0; k < taken.size(); ++k) {
-    if (fraction_of(model, taken[k].growth_scale) < 0.45) cells.push_back(k);
-  }
-  std::printf("%zu checkpoints, %zu below 0.45; whole: %llu events\n", taken.size(), cells.size(),
-              static_cast<unsigned long long>(whole.events));
-  ASSERT_GE(cells.size(), 1u);
-  for (std::size_t k : {cells.front(), cells[cells.size() / 2], cells.back()}) {
-    const PackCheckpoint c = deserialize_checkpoint(serialize_checkpoint(taken[k]));
-    const PackResult resumed = resume(o, c, progress);
-    EXPECT_TRUE(resumed.pack == whole.pack) << "from checkpoint " << k;
-    EXPECT_EQ(resumed.events, whole.events) << "from checkpoint " << k;
-  }
-}
-
-INSTANTIATE_TEST_SUITE_P(Fast, LsCellPhaseResume, testing::Values(Box::periodic, Box::rigid, Box::cylinder_periodic));
 
 }  // namespace
 }  // namespace packforge
@@ -176,13 +161,8 @@ class LsLayerSearchBound : public testing::TestWithParam<BoundCase> {};
 
 TEST_P(LsLayerSearchBound, KeysBoundEveryPairOnTheCells) {
   const BoundCase c = GetParam();
-  const std::vector<double> d = c.ratio == 1 ? test::monodisperse(c.n) : test::bidisperse(c.n / 2, c.n - c.n / 2, c.ratio);
-  PackOptions o = test::make_options(c.box, d, 0.45);
-  o.initial_temperature = c.t0;
-  o.neighbour_list_margin = 0;
-  const LsModel model = make_model(o);
-  const PackCheckpoint start = make_initial_state(o, model);
-  LsEngine engine(model, start.growth_scale, start.positions, start.velocities);
+  CellsPack pack(c.box, c.n, c.ratio, c.t0);
+  LsEngine& engine = pack.engine;
   while (engine.collisions() < c.warm * c.n && !engine.size_limit_reached()) engine.step();
   const std::uint64_t layers = engine.layer_searches();
   for (std::size_t k = 0; k < 3000 && !engine.size_limit_reached(); ++k) {
